@@ -1,0 +1,2 @@
+//! `isect`: the command line (to be written).
+fn main() {}

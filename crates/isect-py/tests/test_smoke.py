@@ -1,0 +1,5 @@
+import isect
+
+
+def test_imports():
+    assert isect is not None

@@ -1,0 +1,1 @@
+//! Batch kernels over structure-of-arrays lanes (to be written).

@@ -1,0 +1,3 @@
+//! aabb_aabb (to be written).
+#[allow(unused_imports)]
+use super::super::geom::*;

@@ -1,0 +1,3 @@
+//! frustum (to be written).
+#[allow(unused_imports)]
+use super::super::geom::*;

@@ -1,0 +1,3 @@
+//! kdop_kdop (to be written).
+#[allow(unused_imports)]
+use super::super::geom::*;

@@ -1,0 +1,3 @@
+//! obb_obb (to be written).
+#[allow(unused_imports)]
+use super::super::geom::*;

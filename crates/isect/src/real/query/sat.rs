@@ -1,0 +1,3 @@
+//! sat (to be written).
+#[allow(unused_imports)]
+use super::super::geom::*;

@@ -1,0 +1,3 @@
+//! sphere_box (to be written).
+#[allow(unused_imports)]
+use super::super::geom::*;

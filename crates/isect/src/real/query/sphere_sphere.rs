@@ -1,0 +1,3 @@
+//! sphere_sphere (to be written).
+#[allow(unused_imports)]
+use super::super::geom::*;

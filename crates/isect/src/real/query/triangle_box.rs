@@ -1,0 +1,3 @@
+//! triangle_box (to be written).
+#[allow(unused_imports)]
+use super::super::geom::*;

@@ -1,0 +1,3 @@
+//! triangle_triangle (to be written).
+#[allow(unused_imports)]
+use super::super::geom::*;

@@ -1,0 +1,66 @@
+//! Input generators for the property tests: random coordinates, and coordinates snapped to a
+//! coarse grid so that touching, coplanar, collinear and edge-on cases are frequent.
+//!
+//! Values are generated as `f64` that are exactly representable in `f32` (so one generated
+//! case serves both twins, and the f32 and f64 answers can be compared).
+
+use proptest::prelude::*;
+
+/// A coordinate on the grid `k / 4`, `k ∈ [−16, 16]`: exactly representable, and its sums and
+/// products stay exact in `f32`, so float code meets the exact answer on touching cases.
+pub fn grid() -> impl Strategy<Value = f64> {
+    (-16i32..=16).prop_map(|k| k as f64 / 4.0)
+}
+
+/// A coarser grid `k / 2`, `k ∈ [−4, 4]`: touching and coincidence are very common.
+pub fn coarse() -> impl Strategy<Value = f64> {
+    (-4i32..=4).prop_map(|k| k as f64 / 2.0)
+}
+
+/// A random coordinate in `[−4, 4]`, rounded to `f32`.
+pub fn random() -> impl Strategy<Value = f64> {
+    (-4.0f64..4.0).prop_map(|x| x as f32 as f64)
+}
+
+/// A coordinate from any of the three, so one test sees every regime.
+pub fn coord() -> impl Strategy<Value = f64> {
+    prop_oneof![grid(), coarse(), random()]
+}
+
+/// A triple from one regime (mixing regimes within a vector would make touching rare).
+pub fn vec3() -> impl Strategy<Value = [f64; 3]> {
+    prop_oneof![
+        [grid(), grid(), grid()],
+        [coarse(), coarse(), coarse()],
+        [random(), random(), random()],
+    ]
+}
+
+/// A triple on the grid.
+pub fn vec3_grid() -> impl Strategy<Value = [f64; 3]> {
+    [grid(), grid(), grid()]
+}
+
+/// A triple on the coarse grid.
+pub fn vec3_coarse() -> impl Strategy<Value = [f64; 3]> {
+    [coarse(), coarse(), coarse()]
+}
+
+/// A random triple.
+pub fn vec3_random() -> impl Strategy<Value = [f64; 3]> {
+    [random(), random(), random()]
+}
+
+/// A non-negative extent or radius from any regime.
+pub fn extent() -> impl Strategy<Value = f64> {
+    prop_oneof![
+        (0i32..=8).prop_map(|k| k as f64 / 4.0),
+        (0.0f64..3.0).prop_map(|x| x as f32 as f64),
+    ]
+}
+
+/// A direction (never exactly zero), on the coarse grid or random.
+pub fn direction() -> impl Strategy<Value = [f64; 3]> {
+    prop_oneof![vec3_coarse(), vec3_random(), vec3_grid()]
+        .prop_filter("non-zero", |d| d.iter().any(|&x| x != 0.0))
+}

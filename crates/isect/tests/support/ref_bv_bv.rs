@@ -1,0 +1,1 @@
+//! Exact rational reference for bv_bv (to be written).

@@ -1,0 +1,1 @@
+//! Exact rational reference for frustum (to be written).

@@ -1,0 +1,1 @@
+//! Exact rational reference for plane_box (to be written).

@@ -1,0 +1,1 @@
+//! Exact rational reference for ray_box (to be written).

@@ -1,0 +1,1 @@
+//! Exact rational reference for ray_sphere (to be written).

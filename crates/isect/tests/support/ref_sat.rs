@@ -1,0 +1,1 @@
+//! Exact rational reference for sat (to be written).

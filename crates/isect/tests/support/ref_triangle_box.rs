@@ -1,0 +1,1 @@
+//! Exact rational reference for triangle_box (to be written).

@@ -1,0 +1,1 @@
+//! Exact rational reference for triangle_triangle (to be written).
