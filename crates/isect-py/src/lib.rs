@@ -1,8 +1,67 @@
-//! Python bindings (to be written).
+//! Python bindings of isect: every pairwise test vectorized over NumPy arrays.
+//!
+//! Each function takes arrays of rows (`(N, 3)` points, `(N, 3, 3)` triangles, `(N,)` radii…),
+//! where an argument with a single row broadcasts against the others; it runs the Rust twin
+//! of the arrays' dtype (`float32` → `isect::f32`, `float64` → `isect::f64`) over every row
+//! with the GIL released, in parallel, and returns new arrays. The Python layer
+//! (`python/isect/__init__.py`) converts arguments and documents each function; this crate
+//! holds no algorithm: it translates arrays to the library's types and back.
+
+use numpy::{IntoPyArray, PyArray1};
+use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
+
+pub mod arrays;
+
+use arrays::{common_len, fill, input};
+
+/// Classification codes returned as `int8` arrays.
+pub const OUTSIDE: i8 = 0;
+/// See [`OUTSIDE`].
+pub const INSIDE: i8 = 1;
+/// See [`OUTSIDE`].
+pub const INTERSECTING: i8 = 2;
+
+/// Converts a library classification to its code.
+pub fn class_code(c: isect::Classification) -> i8 {
+    match c {
+        isect::Classification::Outside => OUTSIDE,
+        isect::Classification::Inside => INSIDE,
+        isect::Classification::Intersecting => INTERSECTING,
+    }
+}
+
+/// `tris (N, 3, 3)` → `bool (N,)`: whether each triangle is exactly degenerate (collinear).
+#[pyfunction]
+fn triangle_is_degenerate<'py>(py: Python<'py>, tris: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyArray1<bool>>> {
+    twin!(tris, |m, T| {
+        let tris = input::<T>(tris, "tris")?;
+        let t = tris.finite_rows(&[3, 3])?;
+        let n = common_len(&[("tris", t.n)])?;
+        let out = py.allow_threads(|| {
+            fill(n, |i| {
+                let r = t.row(i);
+                let v = |k: usize| m::Vec3::new(r[3 * k], r[3 * k + 1], r[3 * k + 2]);
+                m::geom::Triangle { v0: v(0), v1: v(1), v2: v(2) }.is_degenerate()
+            })
+        });
+        Ok(out.into_pyarray(py))
+    })
+}
+
+/// Raises a `ValueError` (used by the Python layer's tests of error plumbing).
+#[pyfunction]
+fn _raise_value_error(msg: &str) -> PyResult<()> {
+    Err(PyValueError::new_err(msg.to_string()))
+}
 
 /// The native module behind the `isect` Python package.
 #[pymodule]
-fn _isect(_m: &Bound<'_, PyModule>) -> PyResult<()> {
+fn _isect(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add("OUTSIDE", OUTSIDE)?;
+    m.add("INSIDE", INSIDE)?;
+    m.add("INTERSECTING", INTERSECTING)?;
+    m.add_function(wrap_pyfunction!(triangle_is_degenerate, m)?)?;
+    m.add_function(wrap_pyfunction!(_raise_value_error, m)?)?;
     Ok(())
 }
