@@ -4,6 +4,14 @@
 //! The Python layer (`python/isect/_prep.py`) hands over C-contiguous arrays that are all
 //! `float32` or all `float64`; this side checks shapes and values and names the argument in
 //! every error.
+//!
+//! Two layers of drivers:
+//! - [`fill`], [`fill2`], [`fill4`]: `out[i] = f(i)` in parallel, for inputs already checked.
+//! - [`map`] and [`run_chunks`]: the checks fused into the loop. Each row is read once: a
+//!   [`Decode`] turns row `i` of its arrays into a library value *and* a branch-free "valid"
+//!   flag; only when some row is invalid is it looked at again, to name the argument and
+//!   the row in the error ([`Decode::diagnose`]). The first invalid row (lowest index) is the
+//!   one reported, whatever the thread count.
 
 use numpy::{Element, PyArrayDyn, PyReadonlyArrayDyn, PyUntypedArrayMethods};
 use pyo3::exceptions::PyValueError;
@@ -43,8 +51,30 @@ pub fn is_f32(x: &Bound<'_, PyAny>) -> bool {
 
 /// Runs `$body` with `$m` bound to `isect::f32` or `isect::f64` and `$T` to the scalar, chosen
 /// by the dtype of `$first`.
+///
+/// The three-name form `|m, T, k|` also binds `$k` to this crate's binding module of that
+/// precision (`crate::t32` or `crate::t64`, the files under `src/twin/` compiled twice).
 #[macro_export]
 macro_rules! twin {
+    ($first:expr, |$m:ident, $T:ident, $k:ident| $body:block) => {
+        if $crate::arrays::is_f32($first) {
+            #[allow(unused_imports)]
+            use isect::f32 as $m;
+            #[allow(unused_imports)]
+            use $crate::t32 as $k;
+            #[allow(dead_code)]
+            type $T = f32;
+            $body
+        } else {
+            #[allow(unused_imports)]
+            use isect::f64 as $m;
+            #[allow(unused_imports)]
+            use $crate::t64 as $k;
+            #[allow(dead_code)]
+            type $T = f64;
+            $body
+        }
+    };
     ($first:expr, |$m:ident, $T:ident| $body:block) => {
         if $crate::arrays::is_f32($first) {
             #[allow(unused_imports)]
@@ -86,6 +116,34 @@ impl<T: Copy> Rows<'_, T> {
         let j = if self.n == 1 { 0 } else { i };
         self.data[j * self.width]
     }
+
+    /// Row `i` as an array of `W` values (`W` must be the row width, checked when the rows
+    /// were made; a mismatch gives zeros, never a panic).
+    #[inline(always)]
+    pub fn arr<const W: usize>(&self, i: usize) -> [T; W]
+    where
+        T: Default,
+    {
+        let j = if self.n == 1 { 0 } else { i };
+        match self.data.get(j * W..j * W + W) {
+            Some(s) => {
+                let mut a = [T::default(); W];
+                a.copy_from_slice(s);
+                a
+            }
+            None => [T::default(); W],
+        }
+    }
+
+    /// The index of the stored row that row `i` reads (0 when broadcasting).
+    #[inline(always)]
+    pub fn source(&self, i: usize) -> usize {
+        if self.n == 1 {
+            0
+        } else {
+            i
+        }
+    }
 }
 
 /// An input array kept borrowed from Python for the duration of a call.
@@ -119,7 +177,8 @@ impl<'py, T: Float> Input<'py, T> {
                 "a scalar or shape (N,)".to_string()
             } else {
                 let dims: Vec<String> = row_shape.iter().map(|d| d.to_string()).collect();
-                format!("shape (N, {}) or ({})", dims.join(", "), dims.join(", "))
+                let one = if dims.len() == 1 { format!("({},)", dims[0]) } else { format!("({})", dims.join(", ")) };
+                format!("shape (N, {}) or {one}", dims.join(", "))
             };
             return Err(PyValueError::new_err(format!("{}: expected {want}, got shape {shape:?}", self.name)));
         };
@@ -150,6 +209,36 @@ impl<'py, T: Float> Input<'py, T> {
     pub fn name(&self) -> &'static str {
         self.name
     }
+
+    /// The array's shape.
+    pub fn shape(&self) -> &[usize] {
+        self.arr.shape()
+    }
+
+    /// The rows of a `(N, W)` or `(W,)` array whose width `W` the caller infers (k-DOPs,
+    /// polygons): returns the rows and `W`.
+    pub fn rows_any_width(&self) -> PyResult<(Rows<'_, T>, usize)> {
+        let shape = self.arr.shape();
+        let w = match shape {
+            [w] | [_, w] => *w,
+            _ => {
+                return Err(PyValueError::new_err(format!(
+                    "{}: expected shape (N, K) or (K,), got shape {shape:?}",
+                    self.name
+                )))
+            }
+        };
+        Ok((self.rows(&[w])?, w))
+    }
+}
+
+/// The rows of an optional argument (`None` from Python leaves it out).
+pub fn opt_input<'py, T: Float>(x: &Bound<'py, PyAny>, name: &'static str) -> PyResult<Option<Input<'py, T>>> {
+    if x.is_none() {
+        Ok(None)
+    } else {
+        input(x, name).map(Some)
+    }
 }
 
 /// Errors when some value of `data` is NaN or infinite, naming the first.
@@ -166,9 +255,10 @@ pub fn check_finite<T: Float>(data: &[T], name: &str) -> PyResult<()> {
     )))
 }
 
-/// The common length of broadcast inputs: every length is 1 or N.
+/// The common length of broadcast inputs: every length is 1 or N (NumPy's rule, so one row
+/// against zero rows gives zero rows).
 pub fn common_len(lens: &[(&str, usize)]) -> PyResult<usize> {
-    let n = lens.iter().map(|l| l.1).max().unwrap_or(1);
+    let n = lens.iter().map(|l| l.1).filter(|&l| l != 1).max().unwrap_or(1);
     for (name, len) in lens {
         if *len != 1 && *len != n {
             let (other, _) = lens.iter().find(|l| l.1 == n).copied().unwrap_or(("?", n));
@@ -181,7 +271,7 @@ pub fn common_len(lens: &[(&str, usize)]) -> PyResult<usize> {
 }
 
 /// Rows per parallel task: large enough that rayon's overhead vanishes.
-const CHUNK: usize = 1 << 14;
+pub const CHUNK: usize = 1 << 14;
 
 /// Fills `out[i] = f(i)` for `i < n`, in parallel over chunks. Results do not depend on the
 /// thread count.
@@ -241,4 +331,344 @@ where
             }
         });
     (a, b, c, d)
+}
+
+// ---------------------------------------------------------------------------------------------
+// Fused decode-and-check drivers
+// ---------------------------------------------------------------------------------------------
+
+/// Turns row `i` of some input arrays into a library value, with a validity flag.
+///
+/// `get` must not branch on validity (it is the hot loop); an invalid row may produce any
+/// value, which is computed on but never returned. `diagnose` is called only for a row whose
+/// flag was false and says which argument is wrong there and why.
+pub trait Decode: Sync {
+    /// The library value of one row (a `Ray`, an `Aabb`, a pair of them, …).
+    type Out;
+    /// Appends `(argument name, row count)` of every input, for [`common_len`].
+    fn lens(&self, out: &mut Vec<(&'static str, usize)>);
+    /// Row `i` (broadcast inputs read their single row) and whether it is valid.
+    fn get(&self, i: usize) -> (Self::Out, bool);
+    /// Why row `i` is invalid, naming the argument and the row; `None` when it is valid.
+    fn diagnose(&self, i: usize) -> Option<String>;
+}
+
+impl<D: Decode + ?Sized> Decode for &D {
+    type Out = D::Out;
+    fn lens(&self, out: &mut Vec<(&'static str, usize)>) {
+        (**self).lens(out)
+    }
+    #[inline(always)]
+    fn get(&self, i: usize) -> (Self::Out, bool) {
+        (**self).get(i)
+    }
+    fn diagnose(&self, i: usize) -> Option<String> {
+        (**self).diagnose(i)
+    }
+}
+
+impl<A: Decode, B: Decode> Decode for (A, B) {
+    type Out = (A::Out, B::Out);
+    fn lens(&self, out: &mut Vec<(&'static str, usize)>) {
+        self.0.lens(out);
+        self.1.lens(out);
+    }
+    #[inline(always)]
+    fn get(&self, i: usize) -> (Self::Out, bool) {
+        let (a, oa) = self.0.get(i);
+        let (b, ob) = self.1.get(i);
+        ((a, b), oa & ob)
+    }
+    fn diagnose(&self, i: usize) -> Option<String> {
+        self.0.diagnose(i).or_else(|| self.1.diagnose(i))
+    }
+}
+
+impl<A: Decode, B: Decode, C: Decode> Decode for (A, B, C) {
+    type Out = (A::Out, B::Out, C::Out);
+    fn lens(&self, out: &mut Vec<(&'static str, usize)>) {
+        self.0.lens(out);
+        self.1.lens(out);
+        self.2.lens(out);
+    }
+    #[inline(always)]
+    fn get(&self, i: usize) -> (Self::Out, bool) {
+        let (a, oa) = self.0.get(i);
+        let (b, ob) = self.1.get(i);
+        let (c, oc) = self.2.get(i);
+        ((a, b, c), oa & ob & oc)
+    }
+    fn diagnose(&self, i: usize) -> Option<String> {
+        self.0.diagnose(i).or_else(|| self.1.diagnose(i)).or_else(|| self.2.diagnose(i))
+    }
+}
+
+/// A decoder whose value is computed once when all its inputs have a single row (one ray
+/// against N shapes: the ray and its precomputation are built once, not N times).
+pub struct Cached<D: Decode> {
+    inner: D,
+    once: Option<(D::Out, bool)>,
+}
+
+impl<D: Decode> Cached<D>
+where
+    D::Out: Clone,
+{
+    /// Wraps `inner`, evaluating row 0 now when every input of it has one row.
+    pub fn new(inner: D) -> Self {
+        let mut lens = Vec::new();
+        inner.lens(&mut lens);
+        let once = lens.iter().all(|l| l.1 == 1).then(|| inner.get(0));
+        Self { inner, once }
+    }
+
+    /// The wrapped decoder.
+    pub fn inner(&self) -> &D {
+        &self.inner
+    }
+
+    /// The single value when every input has one row.
+    pub fn single(&self) -> Option<&(D::Out, bool)> {
+        self.once.as_ref()
+    }
+}
+
+impl<D: Decode> Decode for Cached<D>
+where
+    D::Out: Clone + Sync,
+{
+    type Out = D::Out;
+    fn lens(&self, out: &mut Vec<(&'static str, usize)>) {
+        self.inner.lens(out)
+    }
+    #[inline(always)]
+    fn get(&self, i: usize) -> (Self::Out, bool) {
+        match &self.once {
+            Some(v) => v.clone(),
+            None => self.inner.get(i),
+        }
+    }
+    fn diagnose(&self, i: usize) -> Option<String> {
+        self.inner.diagnose(i)
+    }
+}
+
+/// A decoder whose value is passed through a function (a precomputation per row, such as
+/// the watertight test's sheared ray).
+pub struct Mapped<D, F>(pub D, pub F);
+
+impl<D: Decode, O, F: Fn(D::Out) -> O + Sync> Decode for Mapped<D, F> {
+    type Out = O;
+    fn lens(&self, out: &mut Vec<(&'static str, usize)>) {
+        self.0.lens(out)
+    }
+    #[inline(always)]
+    fn get(&self, i: usize) -> (O, bool) {
+        let (x, ok) = self.0.get(i);
+        ((self.1)(x), ok)
+    }
+    fn diagnose(&self, i: usize) -> Option<String> {
+        self.0.diagnose(i)
+    }
+}
+
+/// Decodes rows `base .. base + buf.len()` into `buf`; true when all are valid.
+#[inline(always)]
+pub fn decode_block<D: Decode>(d: &D, base: usize, buf: &mut [D::Out]) -> bool {
+    let mut ok = true;
+    for (k, slot) in buf.iter_mut().enumerate() {
+        let (x, v) = d.get(base + k);
+        *slot = x;
+        ok &= v;
+    }
+    ok
+}
+
+/// The first invalid row in `base .. base + len`, after a block reported one.
+pub fn first_bad<D: Decode>(d: &D, base: usize, len: usize) -> Option<usize> {
+    (base..base + len).find(|&i| !d.get(i).1)
+}
+
+/// The common row count of a decoder's inputs (each 1 or N), or the broadcasting error.
+pub fn decoded_len<D: Decode>(d: &D) -> PyResult<usize> {
+    let mut lens = Vec::new();
+    d.lens(&mut lens);
+    common_len(&lens)
+}
+
+/// Output columns filled chunk by chunk in parallel: `(Vec<A>,)`, `(Vec<A>, Vec<B>)`, ….
+pub trait Columns: Sized + Send {
+    /// One row of output (a tuple of one value per column).
+    type Item;
+    /// Mutable views of one chunk of every column.
+    type Chunk<'a>: Send
+    where
+        Self: 'a;
+    /// Columns of `n` default values.
+    fn alloc(n: usize) -> Self;
+    /// The columns split into chunks of `size` rows, in parallel.
+    fn par_chunks(&mut self, size: usize) -> impl IndexedParallelIterator<Item = Self::Chunk<'_>>;
+    /// Rows in a chunk.
+    fn chunk_len(c: &Self::Chunk<'_>) -> usize;
+    /// Writes row `k` of a chunk.
+    fn set(c: &mut Self::Chunk<'_>, k: usize, item: Self::Item);
+}
+
+impl<A: Send + Sync + Copy + Default + 'static> Columns for (Vec<A>,) {
+    type Item = A;
+    type Chunk<'a> = &'a mut [A];
+    fn alloc(n: usize) -> Self {
+        (vec![A::default(); n],)
+    }
+    fn par_chunks(&mut self, size: usize) -> impl IndexedParallelIterator<Item = Self::Chunk<'_>> {
+        self.0.par_chunks_mut(size)
+    }
+    fn chunk_len(c: &Self::Chunk<'_>) -> usize {
+        c.len()
+    }
+    #[inline(always)]
+    fn set(c: &mut Self::Chunk<'_>, k: usize, item: A) {
+        if let Some(o) = c.get_mut(k) {
+            *o = item;
+        }
+    }
+}
+
+impl<A, B> Columns for (Vec<A>, Vec<B>)
+where
+    A: Send + Sync + Copy + Default + 'static,
+    B: Send + Sync + Copy + Default + 'static,
+{
+    type Item = (A, B);
+    type Chunk<'a> = (&'a mut [A], &'a mut [B]);
+    fn alloc(n: usize) -> Self {
+        (vec![A::default(); n], vec![B::default(); n])
+    }
+    fn par_chunks(&mut self, size: usize) -> impl IndexedParallelIterator<Item = Self::Chunk<'_>> {
+        self.0.par_chunks_mut(size).zip(self.1.par_chunks_mut(size))
+    }
+    fn chunk_len(c: &Self::Chunk<'_>) -> usize {
+        c.0.len()
+    }
+    #[inline(always)]
+    fn set(c: &mut Self::Chunk<'_>, k: usize, item: (A, B)) {
+        if let (Some(a), Some(b)) = (c.0.get_mut(k), c.1.get_mut(k)) {
+            *a = item.0;
+            *b = item.1;
+        }
+    }
+}
+
+impl<A, B, C> Columns for (Vec<A>, Vec<B>, Vec<C>)
+where
+    A: Send + Sync + Copy + Default + 'static,
+    B: Send + Sync + Copy + Default + 'static,
+    C: Send + Sync + Copy + Default + 'static,
+{
+    type Item = (A, B, C);
+    type Chunk<'a> = (&'a mut [A], &'a mut [B], &'a mut [C]);
+    fn alloc(n: usize) -> Self {
+        (vec![A::default(); n], vec![B::default(); n], vec![C::default(); n])
+    }
+    fn par_chunks(&mut self, size: usize) -> impl IndexedParallelIterator<Item = Self::Chunk<'_>> {
+        self.0
+            .par_chunks_mut(size)
+            .zip(self.1.par_chunks_mut(size))
+            .zip(self.2.par_chunks_mut(size))
+            .map(|((a, b), c)| (a, b, c))
+    }
+    fn chunk_len(c: &Self::Chunk<'_>) -> usize {
+        c.0.len()
+    }
+    #[inline(always)]
+    fn set(c: &mut Self::Chunk<'_>, k: usize, item: (A, B, C)) {
+        if let (Some(a), Some(b), Some(d)) = (c.0.get_mut(k), c.1.get_mut(k), c.2.get_mut(k)) {
+            *a = item.0;
+            *b = item.1;
+            *d = item.2;
+        }
+    }
+}
+
+impl<A, B> Columns for (Vec<A>, Vec<B>, Vec<B>, Vec<B>)
+where
+    A: Send + Sync + Copy + Default + 'static,
+    B: Send + Sync + Copy + Default + 'static,
+{
+    type Item = (A, B, B, B);
+    type Chunk<'a> = (&'a mut [A], &'a mut [B], &'a mut [B], &'a mut [B]);
+    fn alloc(n: usize) -> Self {
+        (vec![A::default(); n], vec![B::default(); n], vec![B::default(); n], vec![B::default(); n])
+    }
+    fn par_chunks(&mut self, size: usize) -> impl IndexedParallelIterator<Item = Self::Chunk<'_>> {
+        self.0
+            .par_chunks_mut(size)
+            .zip(self.1.par_chunks_mut(size))
+            .zip(self.2.par_chunks_mut(size).zip(self.3.par_chunks_mut(size)))
+            .map(|((a, b), (c, d))| (a, b, c, d))
+    }
+    fn chunk_len(c: &Self::Chunk<'_>) -> usize {
+        c.0.len()
+    }
+    #[inline(always)]
+    fn set(c: &mut Self::Chunk<'_>, k: usize, item: (A, B, B, B)) {
+        if let (Some(a), Some(b), Some(x), Some(y)) =
+            (c.0.get_mut(k), c.1.get_mut(k), c.2.get_mut(k), c.3.get_mut(k))
+        {
+            *a = item.0;
+            *b = item.1;
+            *x = item.2;
+            *y = item.3;
+        }
+    }
+}
+
+/// Runs `f(base, chunk)` over the output columns in parallel chunks of [`CHUNK`] rows; `f`
+/// returns the index of the first invalid row it met, if any. Returns the columns, or the
+/// lowest invalid index over all chunks (independent of the thread count).
+pub fn run_chunks<C: Columns>(
+    n: usize,
+    f: impl Fn(usize, C::Chunk<'_>) -> Option<usize> + Sync,
+) -> Result<C, usize> {
+    let mut cols = C::alloc(n);
+    let bad = cols
+        .par_chunks(CHUNK)
+        .enumerate()
+        .filter_map(|(c, chunk)| f(c * CHUNK, chunk))
+        .min();
+    match bad {
+        None => Ok(cols),
+        Some(i) => Err(i),
+    }
+}
+
+/// `out[i] = f(d.get(i))` for every row, in parallel, checking every row as it is read.
+/// Errors with the message of the first invalid row.
+pub fn map<D: Decode, C: Columns>(n: usize, d: &D, f: impl Fn(D::Out) -> C::Item + Sync) -> Result<C, String> {
+    let r = run_chunks::<C>(n, |base, mut chunk| {
+        let len = C::chunk_len(&chunk);
+        let mut ok = true;
+        for k in 0..len {
+            let (x, valid) = d.get(base + k);
+            ok &= valid;
+            C::set(&mut chunk, k, f(x));
+        }
+        if ok {
+            None
+        } else {
+            (base..base + len).find(|&i| !d.get(i).1)
+        }
+    });
+    r.map_err(|i| bad_row(d, i))
+}
+
+/// The message for invalid row `i` of `d`.
+pub fn bad_row<D: Decode>(d: &D, i: usize) -> String {
+    d.diagnose(i)
+        .unwrap_or_else(|| format!("row {i}: invalid input (internal check disagreed; please report)"))
+}
+
+/// Converts a driver's `Err(message)` into a Python `ValueError`.
+pub fn value_error(msg: String) -> PyErr {
+    PyValueError::new_err(msg)
 }

@@ -10,10 +10,44 @@
 use numpy::{IntoPyArray, PyArray1};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
+use std::sync::atomic::{AtomicBool, Ordering};
 
 pub mod arrays;
+pub mod py;
 
 use arrays::{common_len, fill, input};
+
+/// The `f32` bindings: `src/twin/` with `T = f32`, `m = isect::f32`.
+#[path = "twin"]
+pub mod t32 {
+    /// The scalar of this twin.
+    pub type T = f32;
+    pub use isect::f32 as m;
+    #[path = "mod.rs"]
+    mod k;
+    pub use k::*;
+}
+
+/// The `f64` bindings: `src/twin/` with `T = f64`, `m = isect::f64`.
+#[path = "twin"]
+pub mod t64 {
+    /// The scalar of this twin.
+    pub type T = f64;
+    pub use isect::f64 as m;
+    #[path = "mod.rs"]
+    mod k;
+    pub use k::*;
+}
+
+/// Whether the hot functions use the library's SIMD batch drivers (on by default; the tests
+/// turn it off to compare with the one-at-a-time query functions).
+static USE_BATCH: AtomicBool = AtomicBool::new(true);
+
+/// See [`USE_BATCH`].
+#[inline]
+pub fn use_batch() -> bool {
+    USE_BATCH.load(Ordering::Relaxed)
+}
 
 /// Classification codes returned as `int8` arrays.
 pub const OUTSIDE: i8 = 0;
@@ -55,6 +89,13 @@ fn _raise_value_error(msg: &str) -> PyResult<()> {
     Err(PyValueError::new_err(msg.to_string()))
 }
 
+/// Turns the SIMD batch paths of the hot functions on or off; returns the previous setting
+/// (for tests comparing them with the one-at-a-time query functions).
+#[pyfunction]
+fn _set_batch(enabled: bool) -> bool {
+    USE_BATCH.swap(enabled, Ordering::Relaxed)
+}
+
 /// The native module behind the `isect` Python package.
 #[pymodule]
 fn _isect(m: &Bound<'_, PyModule>) -> PyResult<()> {
@@ -63,5 +104,11 @@ fn _isect(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("INTERSECTING", INTERSECTING)?;
     m.add_function(wrap_pyfunction!(triangle_is_degenerate, m)?)?;
     m.add_function(wrap_pyfunction!(_raise_value_error, m)?)?;
+    m.add_function(wrap_pyfunction!(_set_batch, m)?)?;
+    m.add("TT_NONE", t32::triangle_triangle::NONE)?;
+    m.add("TT_POINT", t32::triangle_triangle::POINT)?;
+    m.add("TT_SEGMENT", t32::triangle_triangle::SEGMENT)?;
+    m.add("TT_POLYGON", t32::triangle_triangle::POLYGON)?;
+    py::register_all(m)?;
     Ok(())
 }

@@ -34,3 +34,12 @@ def prep(*named: tuple[str, Any]) -> list[np.ndarray]:
     given = [a.dtype for a, is_np in arrays if is_np]
     dtype = np.float32 if given and all(d == np.float32 for d in given) else np.float64
     return [np.ascontiguousarray(a, dtype=dtype) for a, _ in arrays]
+
+
+def call(native: Any, **named: Any) -> Any:
+    """Converts the keyword arguments with :func:`prep` (in order) and calls ``native`` with
+    them positionally. ``None`` and strings pass through unconverted (optional arguments,
+    option names)."""
+    names = [k for k, v in named.items() if v is not None and not isinstance(v, str)]
+    arrays = dict(zip(names, prep(*[(k, named[k]) for k in names])))
+    return native(*[arrays.get(k, named[k]) for k in named])
