@@ -42,7 +42,10 @@ pub fn mix_by_rate<T, R: Rng>(
             misses.push(c);
         }
     }
-    assert!(hits.len() == want_hits && misses.len() == n - want_hits, "generator cannot reach hit rate {rate}");
+    assert!(
+        hits.len() == want_hits && misses.len() == n - want_hits,
+        "generator cannot reach hit rate {rate}"
+    );
     hits.extend(misses);
     hits.shuffle(rng);
     hits
@@ -50,7 +53,13 @@ pub fn mix_by_rate<T, R: Rng>(
 
 /// Times `pass` (which runs `tests_per_pass` tests and returns something to keep alive) in
 /// process CPU time for about `budget` CPU seconds, and prints one table row.
-pub fn report<T>(family: &str, method: &str, rate: f64, tests_per_pass: usize, mut pass: impl FnMut() -> T) -> f64 {
+pub fn report<T>(
+    family: &str,
+    method: &str,
+    rate: f64,
+    tests_per_pass: usize,
+    mut pass: impl FnMut() -> T,
+) -> f64 {
     let budget = std::time::Duration::from_millis(300);
     // Warm up.
     for _ in 0..3 {
@@ -65,6 +74,9 @@ pub fn report<T>(family: &str, method: &str, rate: f64, tests_per_pass: usize, m
         passes += 16;
     }
     let ns = start.elapsed().as_nanos() as f64 / (passes as f64 * tests_per_pass as f64);
-    println!("TABLE {family:<22} {method:<28} hit {:>3.0}%  {ns:>8.2} ns/test", rate * 100.0);
+    println!(
+        "TABLE {family:<22} {method:<28} hit {:>3.0}%  {ns:>8.2} ns/test",
+        rate * 100.0
+    );
     ns
 }
