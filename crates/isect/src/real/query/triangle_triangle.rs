@@ -40,9 +40,9 @@ pub(crate) mod pred {
     /// The same for a 2×2 determinant of differences (at most 4 roundings per term).
     const O2_BOUND: f64 = 6.0 * U;
     /// `2^-250`.
-    const RANGE_LO: f64 = 5.527147875260445e-76;
+    pub(crate) const RANGE_LO: f64 = 5.527147875260445e-76;
     /// `2^250`.
-    const RANGE_HI: f64 = 1.8092513943330656e75;
+    pub(crate) const RANGE_HI: f64 = 1.8092513943330656e75;
 
     /// True when every coordinate is zero or of magnitude in `[2^-250, 2^250]` (false on NaN).
     #[inline(always)]
@@ -336,15 +336,15 @@ fn lone(s: [i8; 3]) -> (usize, i8) {
 /// positive side of `q`'s plane with `p[1], p[2]` on the closed negative side, and `q[0]`
 /// alone on the closed positive side of `p`'s plane likewise. `sp` and `tq` are the signs of
 /// the (reordered) vertices against the other plane.
-struct Canon {
-    p: Tri3,
-    q: Tri3,
+struct Canon<T> {
+    p: [T; 3],
+    q: [T; 3],
     sp: [i8; 3],
     tq: [i8; 3],
 }
 
 #[inline(always)]
-fn canonical(p: Tri3, q: Tri3, s: [i8; 3], t: [i8; 3]) -> Canon {
+fn canonical<T: Copy>(p: [T; 3], q: [T; 3], s: [i8; 3], t: [i8; 3]) -> Canon<T> {
     let (i, sigma) = lone(s);
     let mut p = rot(p, i);
     let mut sp = rot(s, i);
@@ -365,35 +365,6 @@ fn canonical(p: Tri3, q: Tri3, s: [i8; 3], t: [i8; 3]) -> Canon {
         tq = tq.map(|x| -x);
     }
     Canon { p, q, sp, tq }
-}
-
-/// The book's test. Why the two determinants decide: for `a ≥ 0 ≥ b` against the plane of
-/// `q` (not both zero) and `c ≥ 0 ≥ d` against the plane of `p`, let `X` be where `a b` meets
-/// `q`'s plane and `Y` where `c d` meets `p`'s plane; both lie on the common line `L` with
-/// direction `u = n_p × n_q`. The determinant is affine in each argument, so moving `b` (or
-/// `a`) to `X` and `d` (or `c`) to `Y` scales it by positive factors, and the moved
-/// determinant is `μ·|u|²·h·((Y − X)·u)` with `μ, h > 0` (the heights of the strictly-off
-/// vertices). So `sign [a, b, c, d] = sign((Y − X)·u)`. In canonical form `p`'s interval on
-/// `L` is `[X(p0 p2), X(p0 p1)]` and `q`'s is `[Y(q0 q1), Y(q0 q2)]`, and they meet iff
-/// `Y(q0 q1) ≤ X(p0 p1)` and `X(p0 p2) ≤ Y(q0 q2)`: the two signs below.
-#[inline(always)]
-fn gd<P: Pred>(p: Tri3, q: Tri3) -> bool {
-    let s = P::plane_signs(&q, &p);
-    if strict_same(s) {
-        return false;
-    }
-    if s == [0; 3] {
-        return general::<P>(p, q);
-    }
-    let t = P::plane_signs(&p, &q);
-    if strict_same(t) {
-        return false;
-    }
-    if t == [0; 3] {
-        return general::<P>(p, q);
-    }
-    let c = canonical(p, q, s, t);
-    P::vol(c.p[0], c.p[1], c.q[0], c.q[1]) <= 0 && P::vol(c.p[0], c.p[2], c.q[2], c.q[0]) <= 0
 }
 
 // ---------------------------------------------------------------------------------------
@@ -611,6 +582,139 @@ fn general<P: Pred>(p: Tri3, q: Tri3) -> bool {
     }
 }
 
+/// The hot path of [`guigue_devillers`] in the twin's own arithmetic (SIMD for `f32`).
+///
+/// The orientation filter is the one of [`pred`] evaluated in `Real`: a determinant of
+/// differences is certain when `|det| > 10u·permanent + τ` (`u` the unit roundoff). Underflow
+/// cannot fool it: each component of the edge-product permanent is raised by `2·MIN_POSITIVE`,
+/// which covers a product that underflowed and was then multiplied by a difference, and `τ =
+/// MIN_POSITIVE·2⁻²⁰` covers the last products and sums. Overflow gives an infinite or NaN
+/// bound, which decides nothing. Undecided signs go to the `f64` predicates: Shewchuk's, exact
+/// for every `f32` input and for `f64` points in range, else rationals.
+mod fast {
+    use super::pred::{self, Filtered, Pred, Rationals};
+    use super::{canonical, general, to_f64x3, Real, Vec3, IS_F32};
+    use glam::Vec3Swizzles;
+
+    const C: Real = 10.0 * (Real::EPSILON * 0.5);
+    const M_TINY: Real = Real::MIN_POSITIVE * 2.0;
+    const TAU: Real = Real::MIN_POSITIVE / 1048576.0;
+
+    /// `(e1 × e2)` and the per-component sums of the absolute values of its products.
+    #[inline(always)]
+    fn normal(e1: Vec3, e2: Vec3) -> (Vec3, Vec3) {
+        let a = e1.yzx() * e2.zxy();
+        let b = e1.zxy() * e2.yzx();
+        (a - b, a.abs() + b.abs() + Vec3::splat(M_TINY))
+    }
+
+    /// The `f64` predicates: Shewchuk's for in-range points, rationals otherwise.
+    #[cold]
+    fn slow_vol(a: Vec3, b: Vec3, c: Vec3, d: Vec3) -> i8 {
+        let (a, b, c, d) = (to_f64x3(a), to_f64x3(b), to_f64x3(c), to_f64x3(d));
+        if IS_F32 || [a, b, c, d].iter().all(pred::in_range) {
+            Filtered::vol(a, b, c, d)
+        } else {
+            Rationals::vol(a, b, c, d)
+        }
+    }
+
+    /// The coplanar and degenerate cases, with the predicates valid for these points.
+    #[cold]
+    fn general_any(p: [Vec3; 3], q: [Vec3; 3]) -> bool {
+        let (p, q) = (p.map(to_f64x3), q.map(to_f64x3));
+        if IS_F32 || p.iter().chain(q.iter()).all(pred::in_range) {
+            general::<Filtered>(p, q)
+        } else {
+            general::<Rationals>(p, q)
+        }
+    }
+
+    /// Exact sign of `((b − a) × (c − a)) · (d − a)`.
+    #[inline(always)]
+    pub(super) fn vol(a: Vec3, b: Vec3, c: Vec3, d: Vec3) -> i8 {
+        let (n, m) = normal(b - a, c - a);
+        let w = d - a;
+        let det = w.dot(n);
+        let bound = w.abs().dot(m) * C + TAU;
+        if det > bound {
+            1
+        } else if det < -bound {
+            -1
+        } else {
+            slow_vol(a, b, c, d)
+        }
+    }
+
+    /// Exact signs of the three points `p` against the plane of `q`, as bit masks
+    /// `(positive, negative)`: the three determinants are computed side by side, one point
+    /// per lane.
+    #[inline(always)]
+    pub(super) fn plane_masks(q: &[Vec3; 3], p: &[Vec3; 3]) -> (u32, u32) {
+        let (n, m) = normal(q[1] - q[0], q[2] - q[0]);
+        let dx = Vec3::new(p[0].x, p[1].x, p[2].x) - Vec3::splat(q[0].x);
+        let dy = Vec3::new(p[0].y, p[1].y, p[2].y) - Vec3::splat(q[0].y);
+        let dz = Vec3::new(p[0].z, p[1].z, p[2].z) - Vec3::splat(q[0].z);
+        let det = dx * n.x + dy * n.y + dz * n.z;
+        let perm = dx.abs() * m.x + dy.abs() * m.y + dz.abs() * m.z;
+        let bound = perm * C + Vec3::splat(TAU);
+        let pos = det.cmpgt(bound).bitmask();
+        let neg = det.cmplt(-bound).bitmask();
+        if pos | neg == 7 {
+            return (pos, neg);
+        }
+        slow_masks(q, p, pos, neg)
+    }
+
+    #[cold]
+    fn slow_masks(q: &[Vec3; 3], p: &[Vec3; 3], mut pos: u32, mut neg: u32) -> (u32, u32) {
+        for i in 0..3 {
+            if (pos | neg) & (1 << i) == 0 {
+                match slow_vol(q[0], q[1], q[2], p[i]) {
+                    1 => pos |= 1 << i,
+                    -1 => neg |= 1 << i,
+                    _ => {}
+                }
+            }
+        }
+        (pos, neg)
+    }
+
+    #[inline(always)]
+    fn signs(pos: u32, neg: u32) -> [i8; 3] {
+        core::array::from_fn(|i| ((pos >> i) & 1) as i8 - ((neg >> i) & 1) as i8)
+    }
+
+    /// The book's test. Why the two determinants decide: for `a ≥ 0 ≥ b` against the plane of
+    /// `q` (not both zero) and `c ≥ 0 ≥ d` against the plane of `p`, let `X` be where `a b` meets
+    /// `q`'s plane and `Y` where `c d` meets `p`'s plane; both lie on the common line `L` with
+    /// direction `u = n_p × n_q`. The determinant is affine in each argument, so moving `b` (or
+    /// `a`) to `X` and `d` (or `c`) to `Y` scales it by positive factors, and the moved
+    /// determinant is `μ·|u|²·h·((Y − X)·u)` with `μ, h > 0` (the heights of the strictly-off
+    /// vertices). So `sign [a, b, c, d] = sign((Y − X)·u)`. In canonical form `p`'s interval on
+    /// `L` is `[X(p0 p2), X(p0 p1)]` and `q`'s is `[Y(q0 q1), Y(q0 q2)]`, and they meet iff
+    /// `Y(q0 q1) ≤ X(p0 p1)` and `X(p0 p2) ≤ Y(q0 q2)`: the two signs below.
+    #[inline(always)]
+    pub(super) fn gd(p: [Vec3; 3], q: [Vec3; 3]) -> bool {
+        let (sp, sn) = plane_masks(&q, &p);
+        if sp == 7 || sn == 7 {
+            return false;
+        }
+        if sp | sn == 0 {
+            return general_any(p, q);
+        }
+        let (tp, tn) = plane_masks(&p, &q);
+        if tp == 7 || tn == 7 {
+            return false;
+        }
+        if tp | tn == 0 {
+            return general_any(p, q);
+        }
+        let c = canonical(p, q, signs(sp, sn), signs(tp, tn));
+        vol(c.p[0], c.p[1], c.q[0], c.q[1]) <= 0 && vol(c.p[0], c.p[2], c.q[2], c.q[0]) <= 0
+    }
+}
+
 /// Guigue–Devillers triangle/triangle overlap test (RTR4 §22.11): true when the closed
 /// triangles share a point.
 ///
@@ -632,14 +736,11 @@ fn general<P: Pred>(p: Tri3, q: Tri3) -> bool {
 /// `[2^-250, 2^250]`), so the answer agrees with exact arithmetic on every finite input,
 /// touching (shared vertex, vertex on face, edge on edge, coplanar contact) included.
 pub fn guigue_devillers(a: &Triangle, b: &Triangle) -> bool {
-    let Some((p, q)) = inputs(a, b) else {
+    let (p, q) = ([a.v0, a.v1, a.v2], [b.v0, b.v1, b.v2]);
+    if !(p.iter().chain(q.iter()).all(|v| v.is_finite())) {
         return false;
-    };
-    if filtered_ok(&p, &q) {
-        gd::<Filtered>(p, q)
-    } else {
-        gd::<Rationals>(p, q)
     }
+    fast::gd(p, q)
 }
 
 impl Overlaps<Triangle> for Triangle {
