@@ -49,7 +49,7 @@ pub(crate) mod pred {
     pub(crate) fn in_range(p: &P3) -> bool {
         p.iter().all(|&x| {
             let a = x.abs();
-            a == 0.0 || (a >= RANGE_LO && a <= RANGE_HI)
+            a == 0.0 || (RANGE_LO..=RANGE_HI).contains(&a)
         })
     }
 
@@ -668,9 +668,9 @@ mod fast {
 
     #[cold]
     fn slow_masks(q: &[Vec3; 3], p: &[Vec3; 3], mut pos: u32, mut neg: u32) -> (u32, u32) {
-        for i in 0..3 {
+        for (i, &x) in p.iter().enumerate() {
             if (pos | neg) & (1 << i) == 0 {
-                match slow_vol(q[0], q[1], q[2], p[i]) {
+                match slow_vol(q[0], q[1], q[2], x) {
                     1 => pos |= 1 << i,
                     -1 => neg |= 1 << i,
                     _ => {}
