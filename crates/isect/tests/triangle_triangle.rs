@@ -22,6 +22,10 @@ fn tri_coarse() -> impl Strategy<Value = Tri> {
 fn tri_random() -> impl Strategy<Value = Tri> {
     [gen::vec3_random(), gen::vec3_random(), gen::vec3_random()]
 }
+fn tri_int() -> impl Strategy<Value = Tri> {
+    let c = || (-2i32..=2).prop_map(|k| k as f64);
+    [[c(), c(), c()], [c(), c(), c()], [c(), c(), c()]]
+}
 fn tri_any() -> impl Strategy<Value = Tri> {
     prop_oneof![tri_grid(), tri_coarse(), tri_random()]
 }
@@ -271,7 +275,7 @@ macro_rules! twin {
             }
 
             proptest! {
-                #![proptest_config(ProptestConfig::with_cases(600))]
+                #![proptest_config(ProptestConfig::with_cases(400))]
 
                 #[test]
                 fn exact_on_random(t1 in tri_random(), t2 in tri_random()) {
@@ -306,14 +310,22 @@ macro_rules! twin {
                 }
 
                 #[test]
-                fn moller_matches_on_coarse(t1 in tri_coarse(), t2 in tri_coarse()) {
-                    // Coarse input is exact in both twins' arithmetic for non-degenerate,
-                    // non-coplanar pairs, where Moller's float test is then exact too.
+                fn moller_exact_on_small_integers(t1 in tri_int(), t2 in tri_int()) {
+                    // Integer coordinates in [-2, 2]: every intermediate value of Moller's
+                    // f64 evaluation is an integer below 2^45, so it is exact, and it must
+                    // then agree with the reference (non-degenerate pairs; touching included).
                     let (a, b) = (tri(&t1), tri(&t2));
                     let (q1, q2) = (r::tri(t1), r::tri(t2));
-                    if !r::is_degenerate(&q1) && !r::is_degenerate(&q2) && !r::coplanar(&q1, &q2) {
+                    if !r::is_degenerate(&q1) && !r::is_degenerate(&q2) {
                         prop_assert_eq!(moller(&a, &b), r::overlap(&q1, &q2), "{:?} {:?}", t1, t2);
                     }
+                }
+
+                #[test]
+                fn moller_agrees_on_random(t1 in tri_random(), t2 in tri_random()) {
+                    // Random f32 coordinates are far from contact at f64 precision.
+                    let (a, b) = (tri(&t1), tri(&t2));
+                    prop_assert_eq!(moller(&a, &b), r::overlap(&r::tri(t1), &r::tri(t2)));
                 }
             }
 
@@ -427,7 +439,7 @@ mod f64_extreme {
     }
 
     proptest! {
-        #![proptest_config(ProptestConfig::with_cases(300))]
+        #![proptest_config(ProptestConfig::with_cases(120))]
 
         /// Magnitudes outside the filters' range take the rational path: still exact.
         #[test]

@@ -1068,8 +1068,9 @@ fn general_set<P: Pred>(p: Tri3, q: Tri3) -> Option<TriangleIntersection> {
 /// `e0 + t·(e1 − e0)` with `t = s0/(s0 − s1)` from the two signed volumes of the edge's end
 /// points against the other plane, evaluated in `f64`; each volume has absolute error at most
 /// `E = 10·2⁻⁵³·permanent`, so `|t̃ − t| ≤ 2·(E0 + E1)/(|s0| + |s1|) + 3·2⁻⁵³` and the point is
-/// off by at most `|t̃ − t|·|e1 − e0|` plus the final rounding to `Real` (half an ulp per
-/// coordinate). The error grows as the edge turns parallel to the other plane, where the
+/// off by at most `|t̃ − t|·|e1 − e0|`, plus the rounding of that `f64` expression (at most
+/// `3·2⁻⁵³·max(|e0|, |e1|)` per coordinate) and of the final conversion to `Real` (half an
+/// ulp). The error grows as the edge turns parallel to the other plane, where the
 /// crossing point is ill-conditioned; the point always lies on its edge up to that rounding.
 /// Coplanar polygons and degenerate cases are constructed in exact rationals and each
 /// coordinate is then rounded once to `f64` and once to `Real` (within one ulp). `f64`
