@@ -621,8 +621,8 @@ mod fast {
 
     /// The coplanar and degenerate cases, with the predicates valid for these points.
     #[cold]
-    fn general_any(p: [Vec3; 3], q: [Vec3; 3]) -> bool {
-        let (p, q) = (p.map(to_f64x3), q.map(to_f64x3));
+    fn general_any(p: [&Vec3; 3], q: [&Vec3; 3]) -> bool {
+        let (p, q) = (p.map(|v| to_f64x3(*v)), q.map(|v| to_f64x3(*v)));
         if IS_F32 || p.iter().chain(q.iter()).all(pred::in_range) {
             general::<Filtered>(p, q)
         } else {
@@ -650,8 +650,8 @@ mod fast {
     /// `(positive, negative)`: the three determinants are computed side by side, one point
     /// per lane.
     #[inline(always)]
-    pub(super) fn plane_masks(q: &[Vec3; 3], p: &[Vec3; 3]) -> (u32, u32) {
-        let (n, m) = normal(q[1] - q[0], q[2] - q[0]);
+    pub(super) fn plane_masks(q: &[&Vec3; 3], p: &[&Vec3; 3]) -> (u32, u32) {
+        let (n, m) = normal(*q[1] - *q[0], *q[2] - *q[0]);
         let dx = Vec3::new(p[0].x, p[1].x, p[2].x) - Vec3::splat(q[0].x);
         let dy = Vec3::new(p[0].y, p[1].y, p[2].y) - Vec3::splat(q[0].y);
         let dz = Vec3::new(p[0].z, p[1].z, p[2].z) - Vec3::splat(q[0].z);
@@ -667,10 +667,10 @@ mod fast {
     }
 
     #[cold]
-    fn slow_masks(q: &[Vec3; 3], p: &[Vec3; 3], mut pos: u32, mut neg: u32) -> (u32, u32) {
-        for (i, &x) in p.iter().enumerate() {
+    fn slow_masks(q: &[&Vec3; 3], p: &[&Vec3; 3], mut pos: u32, mut neg: u32) -> (u32, u32) {
+        for (i, &&x) in p.iter().enumerate() {
             if (pos | neg) & (1 << i) == 0 {
-                match slow_vol(q[0], q[1], q[2], x) {
+                match slow_vol(*q[0], *q[1], *q[2], x) {
                     1 => pos |= 1 << i,
                     -1 => neg |= 1 << i,
                     _ => {}
@@ -695,7 +695,7 @@ mod fast {
     /// `L` is `[X(p0 p2), X(p0 p1)]` and `q`'s is `[Y(q0 q1), Y(q0 q2)]`, and they meet iff
     /// `Y(q0 q1) ≤ X(p0 p1)` and `X(p0 p2) ≤ Y(q0 q2)`: the two signs below.
     #[inline(always)]
-    pub(super) fn gd(p: [Vec3; 3], q: [Vec3; 3]) -> bool {
+    pub(super) fn gd(p: [&Vec3; 3], q: [&Vec3; 3]) -> bool {
         let (sp, sn) = plane_masks(&q, &p);
         if sp == 7 || sn == 7 {
             return false;
@@ -711,7 +711,7 @@ mod fast {
             return general_any(p, q);
         }
         let c = canonical(p, q, signs(sp, sn), signs(tp, tn));
-        vol(c.p[0], c.p[1], c.q[0], c.q[1]) <= 0 && vol(c.p[0], c.p[2], c.q[2], c.q[0]) <= 0
+        vol(*c.p[0], *c.p[1], *c.q[0], *c.q[1]) <= 0 && vol(*c.p[0], *c.p[2], *c.q[2], *c.q[0]) <= 0
     }
 }
 
@@ -736,11 +736,13 @@ mod fast {
 /// `[2^-250, 2^250]`), so the answer agrees with exact arithmetic on every finite input,
 /// touching (shared vertex, vertex on face, edge on edge, coplanar contact) included.
 pub fn guigue_devillers(a: &Triangle, b: &Triangle) -> bool {
-    let (p, q) = ([a.v0, a.v1, a.v2], [b.v0, b.v1, b.v2]);
-    if !(p.iter().chain(q.iter()).all(|v| v.is_finite())) {
-        return false;
-    }
-    fast::gd(p, q)
+    let finite = a.v0.is_finite()
+        && a.v1.is_finite()
+        && a.v2.is_finite()
+        && b.v0.is_finite()
+        && b.v1.is_finite()
+        && b.v2.is_finite();
+    finite && fast::gd([&a.v0, &a.v1, &a.v2], [&b.v0, &b.v1, &b.v2])
 }
 
 impl Overlaps<Triangle> for Triangle {
