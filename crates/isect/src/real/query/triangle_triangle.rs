@@ -3,9 +3,9 @@
 //! [`guigue_devillers`] is the book's method: the signs of the vertices of each triangle
 //! against the other's plane, then two "screw" determinants comparing the two intervals on
 //! the planes' common line, and a 2D test in the coplanar case. Every decision is the sign of
-//! an orientation determinant, taken exactly (a filtered `f64` evaluation with a proven error
-//! bound, then Shewchuk's adaptive arithmetic, then rationals for out-of-range `f64` input), so
-//! the answer is exact on every finite input, touching included. [`intersection`] makes the
+//! an orientation determinant, taken exactly (floating-point filters with proven error bounds,
+//! then Shewchuk's adaptive arithmetic, then rationals for out-of-range `f64` input), so the
+//! answer is exact on every finite input, touching included. [`intersection`] makes the
 //! same decisions and also returns the point, segment or coplanar polygon they share.
 //! [`moller`] is Möller's 1997 interval test, in plain floating point, for comparison.
 
@@ -731,10 +731,12 @@ mod fast {
 /// included. NaN or infinite coordinates give `false`.
 ///
 /// Exact decision: every branch is the sign of an orientation determinant of the input
-/// coordinates, computed exactly (a filtered `f64` evaluation whose bound is proven, then
-/// Shewchuk's adaptive arithmetic, or rationals for `f64` coordinates of magnitude outside
-/// `[2^-250, 2^250]`), so the answer agrees with exact arithmetic on every finite input,
-/// touching (shared vertex, vertex on face, edge on edge, coplanar contact) included.
+/// coordinates, computed exactly: first a filter in the twin's own arithmetic (three
+/// determinants per SIMD register for `f32`) with a proven bound that also covers underflow,
+/// then an `f64` filter, then Shewchuk's adaptive arithmetic, or rationals for `f64`
+/// coordinates of magnitude outside `[2^-250, 2^250]`. So the answer agrees with exact
+/// arithmetic on every finite input, touching (shared vertex, vertex on face, edge on edge,
+/// coplanar contact) included.
 pub fn guigue_devillers(a: &Triangle, b: &Triangle) -> bool {
     let finite = a.v0.is_finite()
         && a.v1.is_finite()
@@ -756,7 +758,10 @@ impl Overlaps<Triangle> for Triangle {
 // ---------------------------------------------------------------------------------------
 // The intersection set.
 
-/// What two intersecting closed triangles share (see [`intersection`]).
+/// What two intersecting closed triangles share (RTR4 §22.11; see [`intersection`]).
+///
+/// Degenerate triangles (segments, points) give `Point` or `Segment`; `Coplanar` is only for
+/// two non-degenerate triangles in one plane.
 #[derive(Clone, Debug, PartialEq)]
 pub enum TriangleIntersection {
     /// A single point: the triangles (or degenerate triangles) touch there.
