@@ -243,20 +243,33 @@ macro_rules! twin {
                     round + crossing_bound(t1, t2)
                 };
                 let b2 = beta * beta;
+                let vertices: Vec<V3> = t1.iter().chain(t2.iter()).copied().collect();
                 match got {
                     TriangleIntersection::Point(p) => {
                         prop_assert!(!cop, "point for coplanar pair");
                         let (e0, e1) = r::extremes(&pts);
                         prop_assert!(e0 == e1, "Point but exact set is a segment");
                         prop_assert!(d2(f(p), &e0) <= b2, "point off by {}", d2(f(p), &e0).sqrt());
+                        if vertices.iter().any(|v| q3(*v) == e0) {
+                            prop_assert!(q3(f(p)) == e0, "vertex point {:?} not exact", p);
+                        }
                     }
                     TriangleIntersection::Segment(s) => {
                         prop_assert!(!cop, "segment for coplanar pair");
                         let (e0, e1) = r::extremes(&pts);
                         prop_assert!(e0 != e1, "Segment but exact set is a point");
                         let (a, b) = (f(s.a), f(s.b));
-                        let err = (d2(a, &e0).max(d2(b, &e1))).min(d2(a, &e1).max(d2(b, &e0)));
+                        let straight = d2(a, &e0).max(d2(b, &e1));
+                        let crossed = d2(a, &e1).max(d2(b, &e0));
+                        let err = straight.min(crossed);
                         prop_assert!(err <= b2, "segment off by {} > {}", err.sqrt(), beta);
+                        // An end that is an input vertex is returned exactly.
+                        let (m0, m1) = if straight <= crossed { (a, b) } else { (b, a) };
+                        for (m, e) in [(m0, &e0), (m1, &e1)] {
+                            if vertices.iter().any(|v| q3(*v) == *e) {
+                                prop_assert!(q3(m) == *e, "vertex end {:?} not exact", m);
+                            }
+                        }
                     }
                     TriangleIntersection::Coplanar(poly) => {
                         prop_assert!(cop, "Coplanar for a non-coplanar pair");

@@ -819,6 +819,30 @@ fn intersection_impl<P: Pred>(p: Tri3, q: Tri3) -> Option<TriangleIntersection> 
     }
     let x = |a: usize, b: usize| edge_point::<P>(&c.q, c.p[a], c.p[b], c.sp[a], c.sp[b]);
     let y = |a: usize, b: usize| edge_point::<P>(&c.p, c.q[a], c.q[b], c.tq[a], c.tq[b]);
+    // Two representations of one point (an edge of p and an edge of q): a vertex on the other
+    // plane is taken exactly, whichever triangle it belongs to.
+    let either = |(a, b): (usize, usize), (d, e): (usize, usize)| {
+        let vertex = |t: &Tri3, s: &[i8; 3]| {
+            if s[b] == 0 {
+                Some(t[b])
+            } else if s[a] == 0 {
+                Some(t[a])
+            } else {
+                None
+            }
+        };
+        let on_q = if c.tq[e] == 0 {
+            Some(c.q[e])
+        } else if c.tq[d] == 0 {
+            Some(c.q[d])
+        } else {
+            None
+        };
+        match vertex(&c.p, &c.sp).or(on_q) {
+            Some(v) => to_vec3(v),
+            None => x(a, b),
+        }
+    };
     // The overlap [max(i, k), min(j, l)] is a single point iff i = j, k = l, k = j or i = l.
     if c.sp[0] == 0 {
         return Some(TriangleIntersection::Point(to_vec3(c.p[0])));
@@ -827,20 +851,20 @@ fn intersection_impl<P: Pred>(p: Tri3, q: Tri3) -> Option<TriangleIntersection> 
         return Some(TriangleIntersection::Point(to_vec3(c.q[0])));
     }
     if kj == 0 {
-        return Some(TriangleIntersection::Point(x(0, 1)));
+        return Some(TriangleIntersection::Point(either((0, 1), (0, 1))));
     }
     if il == 0 {
-        return Some(TriangleIntersection::Point(x(0, 2)));
+        return Some(TriangleIntersection::Point(either((0, 2), (0, 2))));
     }
-    let lo = if P::vol(c.p[0], c.p[2], c.q[0], c.q[1]) > 0 {
-        y(0, 1) // k > i
-    } else {
-        x(0, 2)
+    let lo = match P::vol(c.p[0], c.p[2], c.q[0], c.q[1]) {
+        1 => y(0, 1), // k > i
+        -1 => x(0, 2),
+        _ => either((0, 2), (0, 1)),
     };
-    let hi = if P::vol(c.p[0], c.p[1], c.q[0], c.q[2]) > 0 {
-        x(0, 1) // l > j
-    } else {
-        y(0, 2)
+    let hi = match P::vol(c.p[0], c.p[1], c.q[0], c.q[2]) {
+        1 => x(0, 1), // l > j
+        -1 => y(0, 2),
+        _ => either((0, 1), (0, 2)),
     };
     Some(TriangleIntersection::Segment(Segment { a: lo, b: hi }))
 }
