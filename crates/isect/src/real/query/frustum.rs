@@ -547,6 +547,9 @@ pub fn frustum_aabb_exact(f: &Frustum, b: &Aabb) -> Classification {
         super::super::to_f64x3(b.min),
         super::super::to_f64x3(b.max),
     );
+    if !(finite3(a) && finite3(c)) {
+        return Classification::Intersecting;
+    }
     classify_box_exact(
         f,
         BoxIn::Aabb {

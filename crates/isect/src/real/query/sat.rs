@@ -345,9 +345,14 @@ fn project_points(points: &[Vec3], axis: Vec3) -> (Real, Real) {
     (lo, hi)
 }
 
+/// The componentwise largest magnitude, poisoned to NaN by any NaN or infinity (`max` alone
+/// would drop a NaN, and a finite radius could then certify a separation of NaN data).
 #[inline]
 fn abs_max(points: &[Vec3]) -> Vec3 {
-    points.iter().fold(Vec3::ZERO, |m, p| m.max(p.abs()))
+    let (m, s) = points
+        .iter()
+        .fold((Vec3::ZERO, Vec3::ZERO), |(m, s), &p| (m.max(p.abs()), s + p));
+    m + s * 0.0
 }
 
 #[inline(always)]
@@ -408,7 +413,8 @@ impl SatShape for Aabb {
     }
     #[inline]
     fn rounding_radius(&self) -> Vec3 {
-        self.min.abs().max(self.max.abs())
+        // `+ (min + max)·0` turns a NaN or infinity into NaN (`max` would drop a NaN).
+        self.min.abs().max(self.max.abs()) + (self.min + self.max) * 0.0
     }
     fn maybe_low_dimensional(&self) -> bool {
         let flat = (0..3).filter(|&i| !(self.max[i] > self.min[i])).count();
@@ -525,7 +531,7 @@ impl SatShape for Triangle {
     }
     #[inline]
     fn rounding_radius(&self) -> Vec3 {
-        self.v0.abs().max(self.v1.abs()).max(self.v2.abs())
+        abs_max(&[self.v0, self.v1, self.v2])
     }
     fn maybe_low_dimensional(&self) -> bool {
         let (e0, e1) = (self.v1 - self.v0, self.v2 - self.v0);
