@@ -32,8 +32,15 @@ pub fn planes(p: &[([f64; 3], f64)]) -> RPlanes {
 /// A box as plain floats.
 #[derive(Clone, Copy, Debug)]
 pub enum RBox {
-    Aabb { lo: [f64; 3], hi: [f64; 3] },
-    Obb { c: [f64; 3], a: [[f64; 3]; 3], h: [f64; 3] },
+    Aabb {
+        lo: [f64; 3],
+        hi: [f64; 3],
+    },
+    Obb {
+        c: [f64; 3],
+        a: [[f64; 3]; 3],
+        h: [f64; 3],
+    },
 }
 
 /// The eight corners, exactly.
@@ -222,8 +229,18 @@ struct ZProblem {
 }
 
 fn zproblem(p: &RPlanesF, c: [f64; 3], r: f64) -> ZProblem {
-    let a = p.n.iter().flatten().map(|&x| den_bits(x)).max().unwrap_or(0);
-    let mut b = c.iter().map(|&x| den_bits(x)).max().unwrap_or(0).max(den_bits(r));
+    let a =
+        p.n.iter()
+            .flatten()
+            .map(|&x| den_bits(x))
+            .max()
+            .unwrap_or(0);
+    let mut b = c
+        .iter()
+        .map(|&x| den_bits(x))
+        .max()
+        .unwrap_or(0)
+        .max(den_bits(r));
     let dd = p.d.iter().map(|&x| den_bits(x)).max().unwrap_or(0);
     b = b.max(dd.saturating_sub(a));
     ZProblem {
@@ -301,8 +318,8 @@ fn zdist2(z: &ZProblem) -> (Option<Q>, Q) {
             .collect();
         let mut gp: Z3 = z.c.clone().map(|x| x * &det);
         for (m, &i) in s.iter().enumerate() {
-            for t in 0..3 {
-                gp[t] -= &nu[m] * &z.n[i][t];
+            for (g, n) in gp.iter_mut().zip(&z.n[i]) {
+                *g -= &nu[m] * n;
             }
         }
         // det > 0 (Gram of independent vectors), so signs survive the scaling.
@@ -350,7 +367,12 @@ pub fn distance(p: &RPlanesF, c: [f64; 3]) -> Option<f64> {
 }
 
 fn den_b(p: &RPlanesF, c: [f64; 3]) -> u64 {
-    let a = p.n.iter().flatten().map(|&x| den_bits(x)).max().unwrap_or(0);
+    let a =
+        p.n.iter()
+            .flatten()
+            .map(|&x| den_bits(x))
+            .max()
+            .unwrap_or(0);
     let b = c.iter().map(|&x| den_bits(x)).max().unwrap_or(0);
     let dd = p.d.iter().map(|&x| den_bits(x)).max().unwrap_or(0);
     b.max(dd.saturating_sub(a))
@@ -363,7 +385,13 @@ fn strictly_inside_plane(p: &RPlanes, k: usize, c: &Q3, r2: &Q) -> bool {
 
 /// Exact classification of a ball (planes as floats; see `ball_meets`).
 pub fn classify_sphere(pf: &RPlanesF, c: [f64; 3], r: f64) -> Classification {
-    let p = planes(&pf.n.iter().cloned().zip(pf.d.iter().cloned()).collect::<Vec<_>>());
+    let p = planes(
+        &pf.n
+            .iter()
+            .cloned()
+            .zip(pf.d.iter().cloned())
+            .collect::<Vec<_>>(),
+    );
     let r2 = &q(r) * &q(r);
     let cq = q3(c);
     if (0..6).all(|k| strictly_inside_plane(&p, k, &cq, &r2)) {

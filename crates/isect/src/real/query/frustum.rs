@@ -65,9 +65,11 @@ pub fn frustum_sphere(f: &Frustum, s: &Sphere) -> Classification {
     let mut inside = true;
     for p in &f.planes {
         let n = p.normal;
-        let dist = n.dot(c) + p.d;
-        let e = r * (0.5 + 0.5 * n.length_squared());
-        let tol = PBP_TOL * (n.abs().dot(ac) + p.d.abs() + e) + Real::MIN_POSITIVE;
+        let dist = n.x * c.x + n.y * c.y + n.z * c.z + p.d;
+        let e = r * (0.5 + 0.5 * (n.x * n.x + n.y * n.y + n.z * n.z));
+        let tol = PBP_TOL
+            * (n.x.abs() * ac.x + n.y.abs() * ac.y + n.z.abs() * ac.z + p.d.abs() + e)
+            + Real::MIN_POSITIVE;
         if dist - e > tol {
             return Classification::Outside;
         }
@@ -92,10 +94,10 @@ pub fn frustum_aabb(f: &Frustum, b: &Aabb) -> Classification {
     let mut inside = true;
     for p in &f.planes {
         let n = p.normal;
-        let an = n.abs();
-        let s = n.dot(c) + p.d;
-        let e = an.dot(h);
-        let tol = PBP_TOL * (an.dot(m) + p.d.abs()) + Real::MIN_POSITIVE;
+        let (ax, ay, az) = (n.x.abs(), n.y.abs(), n.z.abs());
+        let s = n.x * c.x + n.y * c.y + n.z * c.z + p.d;
+        let e = ax * h.x + ay * h.y + az * h.z;
+        let tol = PBP_TOL * (ax * m.x + ay * m.y + az * m.z + p.d.abs()) + Real::MIN_POSITIVE;
         if s - e > tol {
             return Classification::Outside;
         }
@@ -121,9 +123,13 @@ pub fn frustum_obb(f: &Frustum, b: &Obb) -> Classification {
     let mut inside = true;
     for p in &f.planes {
         let n = p.normal;
-        let s = n.dot(c) + p.d;
-        let e = h.x * n.dot(a0).abs() + h.y * n.dot(a1).abs() + h.z * n.dot(a2).abs();
-        let tol = PBP_TOL * (n.abs().dot(m) + p.d.abs()) + Real::MIN_POSITIVE;
+        let s = n.x * c.x + n.y * c.y + n.z * c.z + p.d;
+        let d0 = n.x * a0.x + n.y * a0.y + n.z * a0.z;
+        let d1 = n.x * a1.x + n.y * a1.y + n.z * a1.z;
+        let d2 = n.x * a2.x + n.y * a2.y + n.z * a2.z;
+        let e = h.x * d0.abs() + h.y * d1.abs() + h.z * d2.abs();
+        let tol = PBP_TOL * (n.x.abs() * m.x + n.y.abs() * m.y + n.z.abs() * m.z + p.d.abs())
+            + Real::MIN_POSITIVE;
         if s - e > tol {
             return Classification::Outside;
         }
@@ -320,10 +326,14 @@ impl<T: Num> Lp<T> {
         (mn, mx)
     }
 
-    /// Is the box point `t` (exact floats) inside every constraint?
-    fn witness(&self, t: [f64; 3]) -> Option<bool> {
-        let t: N3<T> = n3(t);
-        all_of((0..6).map(|k| le0(&self.d[k].add(&ndot(&self.p[k], &t)))))
+    /// Is the box point `x` (exact floats) inside every constraint of `planes`?
+    fn witness(&self, x: [f64; 3], planes: &[usize]) -> Option<bool> {
+        let x: N3<T> = n3(x);
+        all_of(
+            planes
+                .iter()
+                .map(|&k| le0(&self.d[k].add(&ndot(&self.p[k], &x)))),
+        )
     }
 
     /// Candidate `c` of the dual certificate: `Some(true)` when its non-negative combination of
@@ -416,33 +426,28 @@ enum Cand {
     Four([usize; 4]),
 }
 
-fn candidates() -> impl Iterator<Item = Cand> {
-    let two = (0..6).flat_map(|j| {
-        (j + 1..6).flat_map(move |k| (0..3).map(move |i| Cand::Two(j, k, i)))
-    });
-    let three = (0..6).flat_map(|j| {
-        (j + 1..6).flat_map(move |k| {
-            (k + 1..6).flat_map(move |l| {
-                [(0, 1), (0, 2), (1, 2)]
-                    .into_iter()
-                    .map(move |(a, b)| Cand::Three([j, k, l], a, b))
-            })
-        })
-    });
-    let four = (0..6).flat_map(|a| {
-        (a + 1..6).map(move |b| {
-            let mut q = [0usize; 4];
-            let mut m = 0;
-            for x in 0..6 {
-                if x != a && x != b {
-                    q[m] = x;
-                    m += 1;
+/// Every candidate whose support lies in the planes `t` (the others contain the whole box and
+/// are redundant).
+fn candidates(t: &[usize]) -> Vec<Cand> {
+    let n = t.len();
+    let mut out = Vec::new();
+    for a in 0..n {
+        out.push(Cand::One(t[a]));
+        for b in a + 1..n {
+            for i in 0..3 {
+                out.push(Cand::Two(t[a], t[b], i));
+            }
+            for c in b + 1..n {
+                for (i1, i2) in [(0, 1), (0, 2), (1, 2)] {
+                    out.push(Cand::Three([t[a], t[b], t[c]], i1, i2));
+                }
+                for d in c + 1..n {
+                    out.push(Cand::Four([t[a], t[b], t[c], t[d]]));
                 }
             }
-            Cand::Four(q)
-        })
-    });
-    two.chain(three).chain(four)
+        }
+    }
+    out
 }
 
 fn classify_box_exact(f: &Frustum, b: BoxIn) -> Classification {
@@ -479,14 +484,17 @@ fn classify_box_exact(f: &Frustum, b: BoxIn) -> Classification {
     if inside {
         return Classification::Inside;
     }
+    // Planes that certainly contain the whole box are redundant: box ∩ frustum is the same
+    // without them. Only the others take part below.
+    let t: Vec<usize> = (0..6).filter(|&k| ranges[k].1.sign() != Some(-1)).collect();
     // A witness point of the box inside the frustum: the centre, each plane's n-vertex, and
-    // the frustum's corner centroid clamped into the box.
+    // the frustum's corners and corner centroid clamped into the box.
     let (lo, hi) = b.local();
-    let mut points: Vec<[f64; 3]> = Vec::with_capacity(8);
+    let mut points: Vec<[f64; 3]> = Vec::with_capacity(16);
     points.push(core::array::from_fn(|i| {
         (lo[i] * 0.5 + hi[i] * 0.5).max(lo[i]).min(hi[i])
     }));
-    for k in 0..6 {
+    for &k in &t {
         points.push(core::array::from_fn(|i| {
             if lp.p[k][i].approx() >= 0.0 {
                 lo[i]
@@ -501,14 +509,15 @@ fn classify_box_exact(f: &Frustum, b: BoxIn) -> Classification {
         for i in 0..3 {
             g[i] += c[i] / 8.0;
         }
+        points.push(b.clamp_local(c));
     }
     points.push(b.clamp_local(g));
-    if points.iter().any(|&t| lp.witness(t) == Some(true)) {
+    if points.iter().any(|&x| lp.witness(x, &t) == Some(true)) {
         return Classification::Intersecting;
     }
     // The exact decision: the box misses the frustum iff some candidate certifies it.
     let mut unsure: Vec<Cand> = Vec::new();
-    for c in (0..6).map(Cand::One).chain(candidates()) {
+    for c in candidates(&t) {
         match lp.candidate(c) {
             Some(true) => return Classification::Outside,
             Some(false) => {}
@@ -537,16 +546,15 @@ fn classify_box_exact(f: &Frustum, b: BoxIn) -> Classification {
 /// vertex of the arrangement cut by `λᵢ(μ) = 0` (the combined normal orthogonal to a box axis),
 /// which has a support of 1 to 4 planes: single planes (the book's test), pairs whose combined
 /// normal is orthogonal to a box axis (the edge × edge axes of SAT), triples orthogonal to two
-/// box axes (the box's face normals), and quadruples (empty frusta). All 126 candidates are
-/// tried, each in `f64` with a running error bound and in rationals only if that cannot
-/// decide. Before that, a witness point of the box inside the frustum settles the common
-/// Intersecting case cheaply. A flat box is fine; an inverted one (`min > max`) is the box
+/// box axes (the box's face normals), and quadruples (empty frusta). Planes that certainly
+/// contain the whole box are dropped first (they do not change box ∩ frustum), which leaves
+/// few candidates (at most 126); each is evaluated in `f64` with a running error bound and in
+/// rationals only if that cannot decide. Before that, a witness point of the box inside the
+/// frustum (the centre, n-vertices, clamped frustum corners) settles the common Intersecting
+/// case cheaply. A flat box is fine; an inverted one (`min > max`) is the box
 /// spanned by its corners. Any NaN or infinity gives Intersecting (undecidable, conservative).
 pub fn frustum_aabb_exact(f: &Frustum, b: &Aabb) -> Classification {
-    let (a, c) = (
-        super::super::to_f64x3(b.min),
-        super::super::to_f64x3(b.max),
-    );
+    let (a, c) = (super::super::to_f64x3(b.min), super::super::to_f64x3(b.max));
     if !(finite3(a) && finite3(c)) {
         return Classification::Intersecting;
     }
@@ -615,10 +623,16 @@ impl<T: Num> Sph<T> {
 
     /// Is the point of the flat of planes `s` nearest the centre inside the frustum and within
     /// `r` of the centre? (`Some(false)` also when the normals of `s` are dependent.)
-    fn active_set(&self, s: &[usize]) -> Option<bool> {
-        let others = |s: &[usize]| (0..6).filter(|j| !s.contains(j)).collect::<Vec<_>>();
+    /// Only the planes `t` count (the others contain the whole ball and are redundant).
+    fn active_set(&self, s: &[usize], t: &[usize]) -> Option<bool> {
+        let others = |s: &[usize]| {
+            t.iter()
+                .copied()
+                .filter(|j| !s.contains(j))
+                .collect::<Vec<_>>()
+        };
         match *s {
-            [] => all_of(self.f.iter().map(le0)),
+            [] => all_of(t.iter().map(|&k| le0(&self.f[k]))),
             [k] => {
                 let g = &self.g[k];
                 if g.sign()? == 0 {
@@ -629,11 +643,7 @@ impl<T: Num> Sph<T> {
                 all_of(
                     others(s)
                         .into_iter()
-                        .map(|j| {
-                            le0(&self.f[j]
-                                .mul(g)
-                                .sub(&ndot(&self.n[j], &self.n[k]).mul(fk)))
-                        })
+                        .map(|j| le0(&self.f[j].mul(g).sub(&ndot(&self.n[j], &self.n[k]).mul(fk))))
                         .chain([dist]),
                 )
             }
@@ -695,16 +705,20 @@ impl<T: Num> Sph<T> {
     }
 }
 
-fn active_sets() -> impl Iterator<Item = ([usize; 3], usize)> {
-    let ones = (0..6).map(|k| ([k, 0, 0], 1));
-    let twos = (0..6).flat_map(|k| (k + 1..6).map(move |l| ([k, l, 0], 2)));
-    let threes = (0..6).flat_map(|k| {
-        (k + 1..6).flat_map(move |l| (l + 1..6).map(move |m| ([k, l, m], 3)))
-    });
-    core::iter::once(([0, 0, 0], 0))
-        .chain(ones)
-        .chain(twos)
-        .chain(threes)
+/// The subsets of at most three of the planes `t`, as (indices, length).
+fn active_sets(t: &[usize]) -> Vec<([usize; 3], usize)> {
+    let n = t.len();
+    let mut out = vec![([0, 0, 0], 0)];
+    for a in 0..n {
+        out.push(([t[a], 0, 0], 1));
+        for b in a + 1..n {
+            out.push(([t[a], t[b], 0], 2));
+            for c in b + 1..n {
+                out.push(([t[a], t[b], t[c]], 3));
+            }
+        }
+    }
+    out
 }
 
 /// Exact frustum/sphere classification against the six half-spaces as given.
@@ -718,9 +732,10 @@ fn active_sets() -> impl Iterator<Item = ([usize; 3], usize)> {
 /// Method: the point of the frustum nearest the centre is the projection of the centre onto
 /// the flat of its active planes (none, one, two or three with independent normals), so the
 /// ball meets the frustum exactly when one of those 42 projections lies in the frustum and
-/// within `r` of the centre. Each test is a polynomial sign (degree ≤ 8), evaluated in `f64`
-/// with a running error bound, and in rationals only when that cannot decide; the single-plane
-/// test and the centre-inside test run first. An empty frustum (contradictory planes, public
+/// within `r` of the centre. Planes that certainly contain the whole ball are dropped first (the
+/// answer does not depend on them). Each test is a polynomial sign (degree ≤ 8), evaluated in
+/// `f64` with a running error bound, and in rationals only when that cannot decide; the
+/// single-plane test and the centre-inside test run first. An empty frustum (contradictory planes, public
 /// fields) makes everything Outside. A negative radius counts as its absolute value; any NaN
 /// or infinity gives Intersecting.
 pub fn frustum_sphere_exact(f: &Frustum, s: &Sphere) -> Classification {
@@ -760,10 +775,14 @@ pub fn frustum_sphere_exact(f: &Frustum, s: &Sphere) -> Classification {
     if inside {
         return Classification::Inside;
     }
+    // Planes that certainly contain the whole ball are redundant for the overlap question.
+    let t: Vec<usize> = (0..6)
+        .filter(|&k| !(sp.f[k].sign() == Some(-1) && sp.far(k).sign() == Some(1)))
+        .collect();
     // Overlap: some active set's projection is a witness.
     let mut unsure = Vec::new();
-    for (s, len) in active_sets() {
-        match sp.active_set(&s[..len]) {
+    for (s, len) in active_sets(&t) {
+        match sp.active_set(&s[..len], &t) {
             Some(true) => return Classification::Intersecting,
             Some(false) => {}
             None => unsure.push((s, len)),
@@ -773,7 +792,7 @@ pub fn frustum_sphere_exact(f: &Frustum, s: &Sphere) -> Classification {
         let q = spq.get_or_insert_with(|| Sph::new(&pl, c, r));
         if unsure
             .into_iter()
-            .any(|(s, len)| q.active_set(&s[..len]) == Some(true))
+            .any(|(s, len)| q.active_set(&s[..len], &t) == Some(true))
         {
             return Classification::Intersecting;
         }

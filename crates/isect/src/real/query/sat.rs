@@ -349,9 +349,9 @@ fn project_points(points: &[Vec3], axis: Vec3) -> (Real, Real) {
 /// would drop a NaN, and a finite radius could then certify a separation of NaN data).
 #[inline]
 fn abs_max(points: &[Vec3]) -> Vec3 {
-    let (m, s) = points
-        .iter()
-        .fold((Vec3::ZERO, Vec3::ZERO), |(m, s), &p| (m.max(p.abs()), s + p));
+    let (m, s) = points.iter().fold((Vec3::ZERO, Vec3::ZERO), |(m, s), &p| {
+        (m.max(p.abs()), s + p)
+    });
     m + s * 0.0
 }
 
@@ -837,11 +837,7 @@ fn unit_n<T: Num>(i: usize) -> N3<T> {
 }
 
 fn tri_edges<T: Num>(v: &[N3<T>; 3]) -> [N3<T>; 3] {
-    [
-        nsub(&v[1], &v[0]),
-        nsub(&v[2], &v[1]),
-        nsub(&v[0], &v[2]),
-    ]
+    [nsub(&v[1], &v[0]), nsub(&v[2], &v[1]), nsub(&v[0], &v[2])]
 }
 
 fn points_interval<T: Num>(v: &[N3<T>], l: &N3<T>) -> (T, T) {
@@ -1031,7 +1027,12 @@ fn extra_count(fa: usize, fb: usize, na: usize, nb: usize) -> usize {
 }
 
 fn extra_axis<A: SatShape + ?Sized, B: SatShape + ?Sized>(a: &A, b: &B, k: usize) -> Vec3 {
-    let (fa, fb, na, nb) = (a.face_count(), b.face_count(), a.edge_count(), b.edge_count());
+    let (fa, fb, na, nb) = (
+        a.face_count(),
+        b.face_count(),
+        a.edge_count(),
+        b.edge_count(),
+    );
     let face = |i: usize| {
         if i < fa {
             a.face_normal(i)
@@ -1083,14 +1084,18 @@ fn axis_vector<A: SatShape + ?Sized, B: SatShape + ?Sized>(
     let v = match ax {
         SatAxis::FaceA(i) if (i as usize) < a.face_count() => a.face_normal(i as usize),
         SatAxis::FaceB(i) if (i as usize) < b.face_count() => b.face_normal(i as usize),
-        SatAxis::Edges(i, j) if (i as usize) < a.edge_count() && (j as usize) < b.edge_count() => {
-            a.edge_direction(i as usize)
-                .cross(b.edge_direction(j as usize))
-        }
+        SatAxis::Edges(i, j) if (i as usize) < a.edge_count() && (j as usize) < b.edge_count() => a
+            .edge_direction(i as usize)
+            .cross(b.edge_direction(j as usize)),
         SatAxis::Extra(k)
             if extras_on(a, b)
                 && (k as usize)
-                    < extra_count(a.face_count(), b.face_count(), a.edge_count(), b.edge_count()) =>
+                    < extra_count(
+                        a.face_count(),
+                        b.face_count(),
+                        a.edge_count(),
+                        b.edge_count(),
+                    ) =>
         {
             extra_axis(a, b, k as usize)
         }
@@ -1155,7 +1160,8 @@ pub fn separating_axis<A: SatShape + ?Sized, B: SatShape + ?Sized>(
 /// Conservative: never `false` when the exact sets touch or overlap (see [`separated_on_axis`]).
 /// It may say `true` for sets apart by less than the rounding of a float axis (a cross product
 /// of nearly parallel edges, or OBB axes that are only nearly orthogonal); [`overlap_exact`]
-/// has no such gap. A polyhedron without vertices overlaps everything; NaN answers `true`.
+/// has no such gap. A polyhedron without vertices overlaps everything; NaN answers `true`, and
+/// so do coordinates so large that an axis or a projection overflows.
 pub fn overlap<A: SatShape + ?Sized, B: SatShape + ?Sized>(a: &A, b: &B) -> bool {
     separating_axis(a, b).is_none()
 }
@@ -1317,7 +1323,9 @@ mod tests {
         let c = a.add(&b).sub(&Fe::of(0.3));
         // 0.1 + 0.2 − 0.3 is not exactly zero in rationals of the floats; the filter must
         // either certify the right sign or say unsure.
-        let q = Rational::of(0.1).add(&Rational::of(0.2)).sub(&Rational::of(0.3));
+        let q = Rational::of(0.1)
+            .add(&Rational::of(0.2))
+            .sub(&Rational::of(0.3));
         if let Some(s) = c.sign() {
             assert_eq!(Some(s), q.sign());
         }
@@ -1350,7 +1358,9 @@ mod tests {
     #[test]
     fn pairs_enumerate() {
         let n = 5;
-        let v: Vec<_> = (0..n * (n - 1) / 2).map(|k| pair_of(k, n).unwrap()).collect();
+        let v: Vec<_> = (0..n * (n - 1) / 2)
+            .map(|k| pair_of(k, n).unwrap())
+            .collect();
         assert_eq!(v[0], (0, 1));
         assert_eq!(v[9], (3, 4));
         assert_eq!(pair_of(10, n), None);
