@@ -11,7 +11,7 @@ use rand::Rng;
 use std::hint::black_box;
 
 macro_rules! frustum_rows {
-    ($t:ident, $mv:ty, $with_exact:expr) => {{
+    ($t:ident, $mv:ty, $exact:expr) => {{
         use isect::$t::geom::*;
         use isect::$t::query::frustum::*;
         use isect::$t::{Mat4, Real, Vec3};
@@ -48,19 +48,21 @@ macro_rules! frustum_rows {
                 },
                 |s| frustum_sphere_exact(&f, s) != Outside,
             );
-            common::report(
-                "frustum_sphere",
-                &format!("plane_by_plane {tag}"),
-                rate,
-                spheres.len(),
-                || {
-                    spheres
-                        .iter()
-                        .filter(|s| frustum_sphere(black_box(&f), s) != Outside)
-                        .count()
-                },
-            );
-            if $with_exact {
+            if !$exact {
+                common::report(
+                    "frustum_sphere",
+                    &format!("plane_by_plane {tag}"),
+                    rate,
+                    spheres.len(),
+                    || {
+                        spheres
+                            .iter()
+                            .filter(|s| frustum_sphere(black_box(&f), s) != Outside)
+                            .count()
+                    },
+                );
+            }
+            if $exact {
                 common::report(
                     "frustum_sphere",
                     &format!("exact {tag}"),
@@ -92,19 +94,21 @@ macro_rules! frustum_rows {
                 },
                 |b| frustum_aabb_exact(&f, b) != Outside,
             );
-            common::report(
-                "frustum_aabb",
-                &format!("plane_by_plane {tag}"),
-                rate,
-                boxes.len(),
-                || {
-                    boxes
-                        .iter()
-                        .filter(|b| frustum_aabb(black_box(&f), b) != Outside)
-                        .count()
-                },
-            );
-            if $with_exact {
+            if !$exact {
+                common::report(
+                    "frustum_aabb",
+                    &format!("plane_by_plane {tag}"),
+                    rate,
+                    boxes.len(),
+                    || {
+                        boxes
+                            .iter()
+                            .filter(|b| frustum_aabb(black_box(&f), b) != Outside)
+                            .count()
+                    },
+                );
+            }
+            if $exact {
                 common::report(
                     "frustum_aabb",
                     &format!("exact {tag}"),
@@ -142,18 +146,20 @@ macro_rules! frustum_rows {
                 },
                 |b| frustum_obb_exact(&f, b) != Outside,
             );
-            common::report(
-                "frustum_obb",
-                &format!("plane_by_plane {tag}"),
-                rate,
-                obbs.len(),
-                || {
-                    obbs.iter()
-                        .filter(|b| frustum_obb(black_box(&f), b) != Outside)
-                        .count()
-                },
-            );
-            if $with_exact {
+            if !$exact {
+                common::report(
+                    "frustum_obb",
+                    &format!("plane_by_plane {tag}"),
+                    rate,
+                    obbs.len(),
+                    || {
+                        obbs.iter()
+                            .filter(|b| frustum_obb(black_box(&f), b) != Outside)
+                            .count()
+                    },
+                );
+            }
+            if $exact {
                 common::report(
                     "frustum_obb",
                     &format!("exact {tag}"),
@@ -274,7 +280,10 @@ fn sat_rows() {
 }
 
 fn main() {
-    frustum_rows!(f32, glam::Vec3, true);
+    // The plane-by-plane defaults in both precisions first, then the exact siblings (f32), so
+    // the cheap rows are not timed between allocation-heavy ones.
+    frustum_rows!(f32, glam::Vec3, false);
     frustum_rows!(f64, glam::DVec3, false);
+    frustum_rows!(f32, glam::Vec3, true);
     sat_rows();
 }
