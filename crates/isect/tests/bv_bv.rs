@@ -189,7 +189,7 @@ macro_rules! twin {
                         prop_assert!(fast, "conservative: exact overlap but fast says no");
                     } else if fast {
                         let rr = abs(&q(r1)) + abs(&q(b.radius as f64));
-                        let bound = q(13.0 * EPS) * &rr * &rr + q(16.0 * MINP * EPS);
+                        let bound = q(13.0 * EPS) * &rr * &rr + q(MINP);
                         prop_assert!(gap <= bound, "gap {} above bound", to_f64(&gap));
                     }
                     prop_assert_eq!(a.overlaps(&b), fast);
@@ -562,7 +562,7 @@ macro_rules! twin {
                         let w = 2.0 * EPS * (2.0 * norm1 + amin[i].abs() + amax[i].abs() + bmin[i].abs() + bmax[i].abs());
                         wmax = wmax.max(w);
                     }
-                    prop_assert!(g <= q(2.0 * wmax * (1.0 + 1e-6) + 64.0 * MINP * EPS));
+                    prop_assert!(g <= q(2.0 * wmax * (1.0 + 1e-6) + 2.0 * MINP));
                 }
                 Ok(())
             }
@@ -694,13 +694,13 @@ macro_rules! twin {
             // ---------------------------------------------------------------------------------
             // OBB/OBB.
 
-            /// `Δ = 256ε·S + 64·MIN_POSITIVE·ε` for the pair, exactly.
+            /// `Δ = 256ε·S + MIN_POSITIVE` for the pair, exactly.
             fn sat_slack(a: &rf::ObbF, b: &rf::ObbF) -> Q {
                 let mut s = zero();
                 for k in 0..3 {
                     s += abs(&(q(b.c[k]) - q(a.c[k]))) + abs(&q(a.h[k])) + abs(&q(b.h[k]));
                 }
-                q(256.0 * EPS) * s + q(64.0 * MINP * EPS)
+                q(256.0 * EPS) * s + q(MINP)
             }
 
             /// Checks sat_exact against the reference and sat for conservativeness and bound.

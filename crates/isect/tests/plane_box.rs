@@ -137,9 +137,9 @@ fn absdot(n: &Q3, v: &Q3) -> Q {
     abs(&n[0]) * abs(&v[0]) + abs(&n[1]) * abs(&v[1]) + abs(&n[2]) * abs(&v[2])
 }
 
-/// The documented bound of the fast methods: `24ε·M + η` with `η = 16·MIN_POSITIVE·ε`.
+/// The documented bound of the fast methods: `24ε·M + η` with `η = MIN_POSITIVE`.
 fn bound(eps: f64, min_pos: f64, m: &Q) -> Q {
-    qeps(24.0 * eps) * m + q(16.0 * min_pos * eps)
+    qeps(24.0 * eps) * m + q(min_pos)
 }
 
 /// Checks a fast answer against the exact one: equal, or Intersecting where the exact answer

@@ -37,8 +37,8 @@ pub fn overlap<const N: usize>(a: &Kdop<N>, b: &Kdop<N>) -> bool {
 /// Relative slack of [`overlap_translated`]: `2ε = 4u`, against the `≤ 2.01u` needed on
 /// `‖offset‖₁` and `u` on each of the other magnitudes.
 const SLACK: Real = 2.0 * Real::EPSILON;
-/// Absolute slack for gradual underflow.
-const UNDERFLOW: Real = Real::MIN_POSITIVE * Real::EPSILON * 16.0;
+/// Absolute slack for gradual underflow (a normal float: subnormal operands are slow on x86).
+const UNDERFLOW: Real = Real::MIN_POSITIVE;
 
 /// k-DOP/k-DOP slab test with `b` translated by `offset` (RTR4 §22.13.4; the form for a moving
 /// object whose k-DOP was built once in its own frame): slab `i` of `b` becomes
@@ -48,7 +48,7 @@ const UNDERFLOW: Real = Real::MIN_POSITIVE * Real::EPSILON * 16.0;
 /// polytope test). `tᵢ` is a sum of up to three signed components (two roundings, at most
 /// `γ₂·‖offset‖₁`), and the shifted ends round once more; each comparison is widened by
 /// `wᵢ = 2ε·(‖offset‖₁ + |tᵢ| + |a.minᵢ| + |a.maxᵢ| + |b.minᵢ| + |b.maxᵢ|)` (plus
-/// `16·MIN_POSITIVE·ε` for underflow), which covers those roundings and that of adding `wᵢ`.
+/// `MIN_POSITIVE` for underflow), which covers those roundings and that of adding `wᵢ`.
 /// It never says `false` when the exact translated slabs all overlap; it may say `true` when
 /// the exact gap on every separating slab is at most `2wᵢ`. On grid inputs (exact sums) it
 /// equals [`overlap_translated_exact`]. NaN gives `false`.

@@ -23,16 +23,30 @@ use glam::Vec3Swizzles;
 /// [`sat`]'s doc needs `(7.5η + 18.4u)·S` for axes orthonormal within `η`; with the assumed
 /// `η ≤ 16ε = 32u` that is `≈ 129ε`, so `256ε` leaves a factor two.
 const KAPPA: Real = 256.0 * Real::EPSILON;
-/// Absolute slack for gradual underflow.
-const UNDERFLOW: Real = Real::MIN_POSITIVE * Real::EPSILON * 64.0;
+/// Absolute slack for gradual underflow: a few dozen operations, each off by at most half a
+/// subnormal spacing, are covered by the smallest normal float (a subnormal constant would
+/// cost a microcode assist on x86).
+const UNDERFLOW: Real = Real::MIN_POSITIVE;
 
-#[inline(always)]
-fn transpose(m: [Vec3; 3]) -> [Vec3; 3] {
-    [
-        Vec3::new(m[0].x, m[1].x, m[2].x),
-        Vec3::new(m[0].y, m[1].y, m[2].y),
-        Vec3::new(m[0].z, m[1].z, m[2].z),
-    ]
+/// A 3×3 transpose through glam's matrix type of each twin (five shuffles for `Vec3A`).
+trait Transpose3: Sized {
+    fn transpose3(m: &[Self; 3]) -> [Self; 3];
+}
+
+impl Transpose3 for glam::Vec3A {
+    #[inline(always)]
+    fn transpose3(m: &[Self; 3]) -> [Self; 3] {
+        let t = glam::Mat3A::from_cols(m[0], m[1], m[2]).transpose();
+        [t.x_axis, t.y_axis, t.z_axis]
+    }
+}
+
+impl Transpose3 for glam::DVec3 {
+    #[inline(always)]
+    fn transpose3(m: &[Self; 3]) -> [Self; 3] {
+        let t = glam::DMat3::from_cols(m[0], m[1], m[2]).transpose();
+        [t.x_axis, t.y_axis, t.z_axis]
+    }
 }
 
 /// OBB/OBB overlap by the 15-axis separating axis test (Gottschalk et al., as RTR4 §22.13
@@ -40,12 +54,14 @@ fn transpose(m: [Vec3; 3]) -> [Vec3; 3] {
 ///
 /// The book's form: `R = AᵀB` (`Rᵢⱼ = aᵢ·bⱼ`), `t = AᵀT`, and the 15 tests written with `R`,
 /// `|R|` and `t` (the cross-axis projections through the identities of an orthonormal frame);
-/// the centre on the B axes is projected directly (`bⱼ·T`, Eberly). All 15 tests are evaluated
-/// without branches and combined.
+/// the centre on the B axes is projected directly (`bⱼ·T`, Eberly). The tests run three at a
+/// time in SIMD lanes (R is held by its diagonals so that each group of three is a few
+/// lane-wise products of rotated vectors): A's face axes, then B's (each group may end the test
+/// early, as most separated pairs are found there), then the nine edge axes without branches.
 ///
 /// **Conservative, not exact.** Gottschalk adds a small ε to every `|Rᵢⱼ|` so that nearly
 /// parallel edges (`aᵢ × bⱼ ≈ 0`, both sides of a cross test within rounding of zero) do not
-/// separate on noise. Here that ε is a derived absolute slack `Δ = 256ε·S + η₀` added to every
+/// separate on noise. Here that ε is a derived absolute slack `Δ = 256ε·S + MIN_POSITIVE` added to every
 /// right-hand side, `S = ‖T‖₁ + Σ|αᵢ| + Σ|βⱼ|` (computed). For axes orthonormal within `η`
 /// (`|aᵢ·aₖ − δᵢₖ| ≤ η`, the same for B), each of the 15 tests differs from the exact
 /// projection test on the fields as given by at most `(7.5η + 18.4u)·S` (`u = ε/2`; rounding
@@ -63,37 +79,67 @@ fn transpose(m: [Vec3; 3]) -> [Vec3; 3] {
 /// Every comparison is written as `!(|c| ≤ r + Δ)`, so NaN gives `false`.
 #[inline]
 pub fn sat(a: &Obb, b: &Obb) -> bool {
+    // Lanes hold the three values of an index; `r1(v)` moves lane i+1 to lane i, `r2(v)` lane
+    // i+2. R is kept by diagonals: `dd[d]` has lane i = R[i][i+d] (indices mod 3), so that
+    // every one of the 15 tests is a few lane-wise products of rotated vectors.
+    #[inline(always)]
+    fn r1(v: Vec3) -> Vec3 {
+        v.yzx()
+    }
+    #[inline(always)]
+    fn r2(v: Vec3) -> Vec3 {
+        v.zxy()
+    }
     let ea = a.half.abs();
     let eb = b.half.abs();
     let tv = b.center - a.center;
-    let at = transpose(a.axes);
-    let bt = transpose(b.axes);
-    // r[i] = row i of R = (aᵢ·b₀, aᵢ·b₁, aᵢ·b₂).
-    let row = |v: Vec3| bt[0] * v.x + bt[1] * v.y + bt[2] * v.z;
-    let r = [row(a.axes[0]), row(a.axes[1]), row(a.axes[2])];
-    let q = [r[0].abs(), r[1].abs(), r[2].abs()];
+    let at = Vec3::transpose3(&a.axes);
+    let bt = Vec3::transpose3(&b.axes);
+    let d0 = at[0] * bt[0] + at[1] * bt[1] + at[2] * bt[2];
+    let d1 = at[0] * r1(bt[0]) + at[1] * r1(bt[1]) + at[2] * r1(bt[2]);
+    let d2 = at[0] * r2(bt[0]) + at[1] * r2(bt[1]) + at[2] * r2(bt[2]);
+    let (q0, q1, q2) = (d0.abs(), d1.abs(), d2.abs());
     // t = (aᵢ·T), u = (bⱼ·T).
-    let t = at[0] * tv.x + at[1] * tv.y + at[2] * tv.z;
-    let u = bt[0] * tv.x + bt[1] * tv.y + bt[2] * tv.z;
-    let slack = KAPPA * (tv.abs() + ea + eb).element_sum() + UNDERFLOW;
+    let (tx, ty, tz) = (Vec3::splat(tv.x), Vec3::splat(tv.y), Vec3::splat(tv.z));
+    let t = at[0] * tx + at[1] * ty + at[2] * tz;
+    let u = bt[0] * tx + bt[1] * ty + bt[2] * tz;
+    // Δ in every lane: S = Σ lanes of (|T| + α + β).
+    let sv = tv.abs() + ea + eb;
+    let slack = (sv + r1(sv) + r2(sv)) * KAPPA + Vec3::splat(UNDERFLOW);
 
-    // Face axes of A: |tᵢ| ≤ αᵢ + Σⱼ βⱼ|Rᵢⱼ|.
-    let rb_a = Vec3::new(q[0].dot(eb), q[1].dot(eb), q[2].dot(eb));
-    let mut ok = t.abs().cmple(ea + rb_a + slack);
-    // Face axes of B: |uⱼ| ≤ βⱼ + Σᵢ αᵢ|Rᵢⱼ|.
-    let ra_b = q[0] * ea.x + q[1] * ea.y + q[2] * ea.z;
-    ok &= u.abs().cmple(eb + ra_b + slack);
-    // Edge axes aᵢ × bⱼ, lanes over j: with (i₁, i₂) = (i+1, i+2) mod 3,
-    // centre tᵢ₂·Rᵢ₁ⱼ − tᵢ₁·Rᵢ₂ⱼ, rA = αᵢ₁|Rᵢ₂ⱼ| + αᵢ₂|Rᵢ₁ⱼ|, rB = βⱼ₁|Rᵢⱼ₂| + βⱼ₂|Rᵢⱼ₁|.
-    let (eb1, eb2) = (eb.yzx(), eb.zxy());
-    let (ta, ra) = (t.to_array(), ea.to_array());
-    for i in 0..3 {
-        let (i1, i2) = ((i + 1) % 3, (i + 2) % 3);
-        let centre = r[i1] * ta[i2] - r[i2] * ta[i1];
-        let rad_a = q[i2] * ra[i1] + q[i1] * ra[i2];
-        let rad_b = eb1 * q[i].zxy() + eb2 * q[i].yzx();
-        ok &= centre.abs().cmple(rad_a + rad_b + slack);
+    let (ea1, ea2, eb1, eb2) = (r1(ea), r2(ea), r1(eb), r2(eb));
+    // Face axes of A, lane i: |tᵢ| ≤ αᵢ + Σⱼ βⱼ|Rᵢⱼ|.
+    if !t
+        .abs()
+        .cmple(ea + q0 * eb + q1 * eb1 + q2 * eb2 + slack)
+        .all()
+    {
+        return false;
     }
+    // Face axes of B, lane j: |uⱼ| ≤ βⱼ + Σᵢ αᵢ|Rᵢⱼ|.
+    let mut ok = u
+        .abs()
+        .cmple(eb + ea * q0 + r2(ea * q1) + r1(ea * q2) + slack);
+    if !ok.all() {
+        return false;
+    }
+    // Edge axes aᵢ × bⱼ with j = i + d, lane i: with (i₁, i₂) = (i+1, i+2),
+    // centre tᵢ₂·Rᵢ₁ⱼ − tᵢ₁·Rᵢ₂ⱼ, rA = αᵢ₁|Rᵢ₂ⱼ| + αᵢ₂|Rᵢ₁ⱼ|, rB = βⱼ₊₁|Rᵢⱼ₊₂| + βⱼ₊₂|Rᵢⱼ₊₁|.
+    let (t1, t2) = (r1(t), r2(t));
+    let (p0, p1, p2) = (r1(d0), r1(d1), r1(d2)); // lane i: R[i+1][i+1+m]
+    let (s0, s1, s2) = (r2(d0), r2(d1), r2(d2)); // lane i: R[i+2][i+2+m]
+                                                 // d = 0: R[i1][i] = p2, R[i2][i] = s1; rB uses β_{i+1}|R[i][i+2]| + β_{i+2}|R[i][i+1]|.
+    let c = t2 * p2 - t1 * s1;
+    let r = ea1 * s1.abs() + ea2 * p2.abs() + eb1 * q2 + eb2 * q1;
+    ok &= c.abs().cmple(r + slack);
+    // d = 1: R[i1][i+1] = p0, R[i2][i+1] = s2; rB: β_{i+2}|R[i][i]| + β_i|R[i][i+2]|.
+    let c = t2 * p0 - t1 * s2;
+    let r = ea1 * s2.abs() + ea2 * p0.abs() + eb2 * q0 + eb * q2;
+    ok &= c.abs().cmple(r + slack);
+    // d = 2: R[i1][i+2] = p1, R[i2][i+2] = s0; rB: β_i|R[i][i+1]| + β_{i+1}|R[i][i]|.
+    let c = t2 * p1 - t1 * s0;
+    let r = ea1 * s0.abs() + ea2 * p1.abs() + eb * q1 + eb1 * q0;
+    ok &= c.abs().cmple(r + slack);
     ok.all()
 }
 

@@ -32,9 +32,11 @@ use crate::Classification;
 const SLACK: Real = 16.0 * Real::EPSILON;
 
 /// Absolute slack covering gradual underflow: every operation that lands in the subnormal
-/// range errs by at most half a subnormal spacing, `MIN_POSITIVE · ε / 2`; the fast methods
-/// do fewer than 32 operations.
-const UNDERFLOW: Real = Real::MIN_POSITIVE * Real::EPSILON * 16.0;
+/// range errs by at most half a subnormal spacing, `MIN_POSITIVE · ε / 2`, and the fast
+/// methods do fewer than 32 operations, so `MIN_POSITIVE` covers them with room to spare. It is
+/// the smallest *normal* float on purpose: a subnormal operand costs a microcode assist of
+/// about a hundred cycles on x86.
+const UNDERFLOW: Real = Real::MIN_POSITIVE;
 
 /// The book's decision with a widened extent `w = e + slack`: Outside if `s − w > 0`, Inside
 /// if `s + w < 0`. NaN falls through to Intersecting.
@@ -53,7 +55,7 @@ fn decide(s: Real, w: Real) -> Classification {
 /// Eq. 22.18): `c = (max + min)/2`, `h = (max − min)/2`, `e = |h|·|n|`, `s = n·c + d`.
 ///
 /// **Conservative, not exact.** `e` is widened by `16ε·M + η`, where
-/// `M = |n|·(|c| + |h|) + |d|` (computed) and `η = 16·MIN_POSITIVE·ε` covers underflow. The
+/// `M = |n|·(|c| + |h|) + |d|` (computed) and `η = MIN_POSITIVE` covers underflow. The
 /// rounding of `c`, `h`, `s` and `e` moves `s ∓ e` by at most `≈ 9.1u·M` (`u = ε/2`: one
 /// rounding in each of `c_k`, `h_k`, a 3-term dot `γ₃` for `e`, a 4-term sum `γ₄` for `s`, one
 /// rounding of `e + slack`), so Inside/Outside are only returned when the exact corner

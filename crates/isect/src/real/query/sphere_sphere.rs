@@ -14,8 +14,9 @@ use crate::exact::{rational, Rational};
 const WIDEN: Real = 1.0 + 8.0 * Real::EPSILON;
 
 /// Absolute widening for gradual underflow: fewer than 16 operations, each off by at most half
-/// a subnormal spacing.
-const UNDERFLOW: Real = Real::MIN_POSITIVE * Real::EPSILON * 16.0;
+/// a subnormal spacing (`MIN_POSITIVE·ε/2`); the smallest normal float covers them and, unlike a
+/// subnormal constant, costs no microcode assist.
+const UNDERFLOW: Real = Real::MIN_POSITIVE;
 
 /// Sphere/sphere overlap, `|c₁ − c₂|² ≤ (|r₁| + |r₂|)²` (RTR4 §22.13.1). Closed: touching
 /// spheres overlap.
@@ -23,7 +24,7 @@ const UNDERFLOW: Real = Real::MIN_POSITIVE * Real::EPSILON * 16.0;
 /// **Conservative, not exact.** The computed squared distance is within `γ₅` (relative) of the
 /// exact one (one rounding per difference, per square, two sums; every term is non-negative so
 /// the error is relative), the computed `(r₁ + r₂)²` within `γ₃`; the right side is widened by
-/// `(1 + 8ε)` plus `16·MIN_POSITIVE·ε` for underflow, so the answer is never `false` when the
+/// `(1 + 8ε)` plus `MIN_POSITIVE` for underflow, so the answer is never `false` when the
 /// exact answer is `true`. It may say `true` for spheres whose exact `|c₁ − c₂|² − (r₁ + r₂)²`
 /// is positive but below `13ε·(r₁ + r₂)²` (plus the underflow term). On grid inputs where every
 /// step is exact it equals [`overlap_exact`]. An overflow of `(r₁ + r₂)²` to infinity gives
