@@ -61,8 +61,9 @@ impl Transpose3 for glam::DVec3 {
 ///
 /// **Conservative, not exact.** Gottschalk adds a small ε to every `|Rᵢⱼ|` so that nearly
 /// parallel edges (`aᵢ × bⱼ ≈ 0`, both sides of a cross test within rounding of zero) do not
-/// separate on noise. Here that ε is a derived absolute slack `Δ = 256ε·S + MIN_POSITIVE` added to every
-/// right-hand side, `S = ‖T‖₁ + Σ|αᵢ| + Σ|βⱼ|` (computed). For axes orthonormal within `η`
+/// separate on noise. Here that ε is a derived absolute slack `Δ = 256ε·S + MIN_POSITIVE`
+/// added to every right-hand side, `S = ‖T‖₁ + Σ|αᵢ| + Σ|βⱼ|` (computed; `MIN_POSITIVE`
+/// covers underflow). For axes orthonormal within `η`
 /// (`|aᵢ·aₖ − δᵢₖ| ≤ η`, the same for B), each of the 15 tests differs from the exact
 /// projection test on the fields as given by at most `(7.5η + 18.4u)·S` (`u = ε/2`; rounding
 /// of `R`, `t` and the products, `≤ 3η` from using `aₘ × aᵢ = ±aₙ`, `≤ 7.4η‖T‖` from using `t`
@@ -76,12 +77,12 @@ impl Transpose3 for glam::DVec3 {
 /// It may say "overlap" for boxes separated by at most `2Δ` on every one of the 15 axes (in
 /// units of the axis, which has length ≤ 1). On grid inputs with signed-permutation axes it
 /// equals [`sat_exact`] (there the exact gaps are multiples of the grid step, far above `Δ`).
-/// Every comparison is written as `!(|c| ≤ r + Δ)`, so NaN gives `false`.
+/// Every test asks `|c| ≤ r + Δ` (false for NaN), and all must hold, so NaN gives `false`.
 #[inline]
 pub fn sat(a: &Obb, b: &Obb) -> bool {
     // Lanes hold the three values of an index; `r1(v)` moves lane i+1 to lane i, `r2(v)` lane
-    // i+2. R is kept by diagonals: `dd[d]` has lane i = R[i][i+d] (indices mod 3), so that
-    // every one of the 15 tests is a few lane-wise products of rotated vectors.
+    // i+2. R is kept by diagonals: `d0`, `d1`, `d2` have lane i = R[i][i+d] (indices mod 3),
+    // so that every one of the 15 tests is a few lane-wise products of rotated vectors.
     #[inline(always)]
     fn r1(v: Vec3) -> Vec3 {
         v.yzx()
@@ -126,9 +127,10 @@ pub fn sat(a: &Obb, b: &Obb) -> bool {
     // Edge axes aᵢ × bⱼ with j = i + d, lane i: with (i₁, i₂) = (i+1, i+2),
     // centre tᵢ₂·Rᵢ₁ⱼ − tᵢ₁·Rᵢ₂ⱼ, rA = αᵢ₁|Rᵢ₂ⱼ| + αᵢ₂|Rᵢ₁ⱼ|, rB = βⱼ₊₁|Rᵢⱼ₊₂| + βⱼ₊₂|Rᵢⱼ₊₁|.
     let (t1, t2) = (r1(t), r2(t));
-    let (p0, p1, p2) = (r1(d0), r1(d1), r1(d2)); // lane i: R[i+1][i+1+m]
-    let (s0, s1, s2) = (r2(d0), r2(d1), r2(d2)); // lane i: R[i+2][i+2+m]
-                                                 // d = 0: R[i1][i] = p2, R[i2][i] = s1; rB uses β_{i+1}|R[i][i+2]| + β_{i+2}|R[i][i+1]|.
+    // pₘ has lane i = R[i+1][i+1+m], sₘ has lane i = R[i+2][i+2+m].
+    let (p0, p1, p2) = (r1(d0), r1(d1), r1(d2));
+    let (s0, s1, s2) = (r2(d0), r2(d1), r2(d2));
+    // d = 0: R[i1][i] = p2, R[i2][i] = s1; rB: β_{i+1}|R[i][i+2]| + β_{i+2}|R[i][i+1]|.
     let c = t2 * p2 - t1 * s1;
     let r = ea1 * s1.abs() + ea2 * p2.abs() + eb1 * q2 + eb2 * q1;
     ok &= c.abs().cmple(r + slack);

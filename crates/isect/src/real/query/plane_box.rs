@@ -61,9 +61,9 @@ fn decide(s: Real, w: Real) -> Classification {
 /// rounding of `e + slack`), so Inside/Outside are only returned when the exact corner
 /// extremes of `n·x + d` have that sign. The error is one-sided: it may answer Intersecting
 /// for a box whose exact corner extremes clear the plane by less than the slack plus that
-/// rounding, `24ε·M + η` (in units of `n·x + d`). On
-/// inputs where every step is exact (dyadic grid coordinates and normals such as `(1, 0, 0)`,
-/// `(0.75, 1, 0)` or `(0, 0, −1)`) it equals [`plane_aabb_exact`] except within that slack.
+/// rounding, `24ε·M + η` (in units of `n·x + d`). On inputs where every step is exact (dyadic
+/// grid coordinates and normals such as `(1, 0, 0)`, `(0.75, 1, 0)` or `(0, 0, −1)`) it equals
+/// [`plane_aabb_exact`]: there the exact extremes are zero or far above the slack.
 ///
 /// Degenerate input: an inverted box classifies the box spanned by its corners (`|h|`); NaN
 /// gives Intersecting; if an intermediate overflows, the slack becomes infinite and the answer
