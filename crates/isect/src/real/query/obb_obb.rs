@@ -352,15 +352,18 @@ pub fn sat_exact(a: &Obb, b: &Obb) -> bool {
     for i in 0..3 {
         for j in 0..3 {
             let (x, y) = (bx.a[i], bx.b[j]);
-            let zero = products_equal(x[1], y[2], x[2], y[1])
+            let verdict = bx.filter(t, cross(x, y), cross_abs(x, y));
+            // A decided axis is non-zero (an exactly zero cross product has equal products,
+            // so it computes as zero and the filter is unsure). An unsure one that is exactly
+            // zero (parallel edges) is no axis: skip it without rational arithmetic.
+            if verdict == Axis::Unsure
+                && products_equal(x[1], y[2], x[2], y[1])
                 && products_equal(x[2], y[0], x[0], y[2])
-                && products_equal(x[0], y[1], x[1], y[0]);
-            if zero {
+                && products_equal(x[0], y[1], x[1], y[0])
+            {
                 continue;
             }
-            let l = cross(x, y);
-            let labs = cross_abs(x, y);
-            if consider(Some(i), Some(j), bx.filter(t, l, labs)) {
+            if consider(Some(i), Some(j), verdict) {
                 return false;
             }
         }
