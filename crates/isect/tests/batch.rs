@@ -624,7 +624,7 @@ macro_rules! batch_tests {
                 // Entry point of an axis ray: t ≤ 4 within the widening.
                 let axis = Ray::new(v(-5.0, 0.0, 0.0), v(1.0, 0.0, 0.0)).unwrap();
                 let t = scalar::ray_aabb(&axis, &unit).unwrap().t;
-                assert!(t <= 4.0 && t >= 4.0 - 4.0 * 8.0 * Real::EPSILON);
+                assert!((4.0 - 32.0 * Real::EPSILON..=4.0).contains(&t));
                 // NaN in any box field: miss, for every ray, every backend.
                 for b in hostile_boxes().iter().filter(|b| b.min.is_nan() || b.max.is_nan()) {
                     for ray in hostile_rays() {

@@ -1,23 +1,193 @@
 //! Wide bodies of the slice drivers: groups of `W` array-of-structures inputs are gathered
-//! into lanes on the stack, run through the wide kernel, and the mask is spread back into
-//! the output slices. A short tail is run as one padded group. `#[inline(always)]`, so the
-//! whole loop is compiled inside the caller's `#[target_feature]` function.
+//! into lanes (with the hardware gather: one instruction per coordinate and group), run
+//! through the wide kernel, and the mask is spread back into the output slices. A short
+//! tail is run as one padded group. `#[inline(always)]`, so the whole loop is compiled
+//! inside the caller's `#[target_feature]` function.
 
 use super::super::geom::{Aabb, Ray, Sphere, Triangle};
-use super::super::Real;
+use super::super::{Real, Vec3};
 use super::lanes::{AabbLanes, SphereLanes, TriangleHitLanes, TriangleLanes};
+use super::simd::Simd;
 use super::wide;
 
-/// Copies the first `out.len()` lane answers into `out` (no panic on any length).
-#[inline(always)]
-fn unpack<const W: usize>(hits: [bool; W], out: &mut [bool]) {
-    match <&mut [bool; W]>::try_from(&mut *out) {
-        Ok(whole) => *whole = hits,
-        Err(_) => {
-            for (o, h) in out.iter_mut().zip(hits) {
-                *o = h;
-            }
+/// `SPREAD[b][i]` is bit `i` of `b`: eight lanes of a mask as `bool`s in one 8-byte copy.
+const SPREAD: [[bool; 8]; 256] = {
+    let mut t = [[false; 8]; 256];
+    let mut b = 0;
+    while b < 256 {
+        let mut i = 0;
+        while i < 8 {
+            t[b][i] = (b >> i) & 1 != 0;
+            i += 1;
         }
+        b += 1;
+    }
+    t
+};
+
+/// Writes bit `l` of `bits` into `out[l]` for every `l < out.len()` (`out.len() ≤ 32`).
+#[inline(always)]
+fn unpack(bits: u32, out: &mut [bool]) {
+    let mut chunks = out.chunks_exact_mut(8);
+    let mut k = 0;
+    for ch in &mut chunks {
+        if let Ok(ch) = <&mut [bool; 8]>::try_from(ch) {
+            *ch = SPREAD[((bits >> k) & 0xFF) as usize];
+        }
+        k += 8;
+    }
+    for (l, o) in chunks.into_remainder().iter_mut().enumerate() {
+        *o = (bits >> (k + l)) & 1 != 0;
+    }
+}
+
+/// Byte offset of `field` inside `base` (a reference into `base`).
+#[inline(always)]
+fn byte_offset<T, F>(base: &T, field: &F) -> usize {
+    (field as *const F as usize).wrapping_sub(base as *const T as usize)
+}
+
+/// Gather offsets of the three coordinates of a `Vec3` field of a `T` slice element.
+#[inline(always)]
+fn vec_offsets<S: Simd<E = Real>, T>(s: S, probe: &T, v: &Vec3) -> [S::I; 3] {
+    let stride = core::mem::size_of::<T>();
+    [
+        s.offsets(stride, byte_offset(probe, &v.x)),
+        s.offsets(stride, byte_offset(probe, &v.y)),
+        s.offsets(stride, byte_offset(probe, &v.z)),
+    ]
+}
+
+/// Gathers the three coordinates at `idx` of a group of `S::LANES` elements into `dst`.
+///
+/// # Safety
+/// `base` must point to `S::LANES` consecutive initialized elements whose layout `idx` was
+/// made from (by [`vec_offsets`] with the same element type).
+#[inline(always)]
+unsafe fn gather3<S: Simd<E = Real>, const W: usize>(
+    s: S,
+    base: *const u8,
+    idx: &[S::I; 3],
+    dst: &mut [[Real; W]; 3],
+) {
+    for (d, &i) in dst.iter_mut().zip(idx) {
+        // SAFETY: forwarded from the caller: every lane offset addresses one coordinate of
+        // one of the `S::LANES` elements at `base`.
+        s.store(d, 0, unsafe { s.gather(base, i) });
+    }
+}
+
+/// Gather offsets of an `Aabb`.
+struct AabbIdx<S: Simd> {
+    min: [S::I; 3],
+    max: [S::I; 3],
+}
+
+impl<S: Simd<E = Real>> AabbIdx<S> {
+    #[inline(always)]
+    fn new(s: S) -> Self {
+        let p = Aabb {
+            min: Vec3::ZERO,
+            max: Vec3::ZERO,
+        };
+        Self {
+            min: vec_offsets(s, &p, &p.min),
+            max: vec_offsets(s, &p, &p.max),
+        }
+    }
+
+    /// The lanes of a group (hardware gather when `W` is one register).
+    #[inline(always)]
+    fn lanes<const W: usize>(&self, s: S, g: &[Aabb; W]) -> AabbLanes<W> {
+        if W != S::LANES {
+            return AabbLanes::gather(g);
+        }
+        let mut out = AabbLanes::<W>::PADDING;
+        let base = g.as_ptr().cast::<u8>();
+        // SAFETY: `g` holds `W = S::LANES` initialized boxes and the offsets come from an
+        // `Aabb`'s own field addresses.
+        unsafe {
+            gather3(s, base, &self.min, &mut out.min);
+            gather3(s, base, &self.max, &mut out.max);
+        }
+        out
+    }
+}
+
+/// Gather offsets of a `Sphere`.
+struct SphereIdx<S: Simd> {
+    center: [S::I; 3],
+    radius: S::I,
+}
+
+impl<S: Simd<E = Real>> SphereIdx<S> {
+    #[inline(always)]
+    fn new(s: S) -> Self {
+        let p = Sphere {
+            center: Vec3::ZERO,
+            radius: 0.0,
+        };
+        let stride = core::mem::size_of::<Sphere>();
+        Self {
+            center: vec_offsets(s, &p, &p.center),
+            radius: s.offsets(stride, byte_offset(&p, &p.radius)),
+        }
+    }
+
+    #[inline(always)]
+    fn lanes<const W: usize>(&self, s: S, g: &[Sphere; W]) -> SphereLanes<W> {
+        if W != S::LANES {
+            return SphereLanes::gather(g);
+        }
+        let mut out = SphereLanes::<W>::PADDING;
+        let base = g.as_ptr().cast::<u8>();
+        // SAFETY: `g` holds `W = S::LANES` initialized spheres and the offsets come from a
+        // `Sphere`'s own field addresses.
+        unsafe {
+            gather3(s, base, &self.center, &mut out.center);
+            s.store(&mut out.radius, 0, s.gather(base, self.radius));
+        }
+        out
+    }
+}
+
+/// Gather offsets of a `Triangle`.
+struct TriangleIdx<S: Simd> {
+    v: [[S::I; 3]; 3],
+}
+
+impl<S: Simd<E = Real>> TriangleIdx<S> {
+    #[inline(always)]
+    fn new(s: S) -> Self {
+        let p = Triangle {
+            v0: Vec3::ZERO,
+            v1: Vec3::ZERO,
+            v2: Vec3::ZERO,
+        };
+        Self {
+            v: [
+                vec_offsets(s, &p, &p.v0),
+                vec_offsets(s, &p, &p.v1),
+                vec_offsets(s, &p, &p.v2),
+            ],
+        }
+    }
+
+    #[inline(always)]
+    fn lanes<const W: usize>(&self, s: S, g: &[Triangle; W]) -> TriangleLanes<W> {
+        if W != S::LANES {
+            return TriangleLanes::gather(g);
+        }
+        let mut out = TriangleLanes::<W>::PADDING;
+        let base = g.as_ptr().cast::<u8>();
+        // SAFETY: `g` holds `W = S::LANES` initialized triangles and the offsets come from a
+        // `Triangle`'s own field addresses.
+        unsafe {
+            gather3(s, base, &self.v[0], &mut out.v0);
+            gather3(s, base, &self.v[1], &mut out.v1);
+            gather3(s, base, &self.v[2], &mut out.v2);
+        }
+        out
     }
 }
 
@@ -30,12 +200,14 @@ fn copy_head(src: &[Real], dst: &mut [Real]) {
 }
 
 #[inline(always)]
-pub(super) fn ray_aabb_many<const W: usize>(
+pub(super) fn ray_aabb_many<S: Simd<E = Real>, const W: usize>(
+    s: S,
     ray: &Ray,
     boxes: &[Aabb],
     hit: &mut [bool],
     t: &mut [Real],
 ) {
+    let idx = AabbIdx::new(s);
     let mut bc = boxes.chunks_exact(W);
     let mut hc = hit.chunks_exact_mut(W);
     let mut tc = t.chunks_exact_mut(W);
@@ -43,19 +215,20 @@ pub(super) fn ray_aabb_many<const W: usize>(
         let (Ok(b), Ok(t)) = (<&[Aabb; W]>::try_from(b), <&mut [Real; W]>::try_from(t)) else {
             continue;
         };
-        unpack(wide::ray_aabb_hits(ray, &AabbLanes::gather(b), t), h);
+        unpack(wide::ray_aabb(s, ray, &idx.lanes(s, b), t), h);
     }
     let rest = bc.remainder();
     if !rest.is_empty() {
         let mut tt = [Real::INFINITY; W];
-        let m = wide::ray_aabb_hits(ray, &AabbLanes::gather_padded(rest), &mut tt);
+        let m = wide::ray_aabb(s, ray, &AabbLanes::gather_padded(rest), &mut tt);
         unpack(m, hc.into_remainder());
         copy_head(&tt, tc.into_remainder());
     }
 }
 
 #[inline(always)]
-pub(super) fn ray_triangle_many<const W: usize>(
+pub(super) fn ray_triangle_many<S: Simd<E = Real>, const W: usize>(
+    s: S,
     ray: &Ray,
     tris: &[Triangle],
     hit: &mut [bool],
@@ -63,6 +236,7 @@ pub(super) fn ray_triangle_many<const W: usize>(
     u: &mut [Real],
     v: &mut [Real],
 ) {
+    let idx = TriangleIdx::new(s);
     let mut xc = tris.chunks_exact(W);
     let mut hc = hit.chunks_exact_mut(W);
     let mut tc = t.chunks_exact_mut(W);
@@ -74,10 +248,7 @@ pub(super) fn ray_triangle_many<const W: usize>(
             continue;
         };
         let mut out = TriangleHitLanes::<W>::MISS;
-        unpack(
-            wide::ray_triangle_hits(ray, &TriangleLanes::gather(x), &mut out),
-            h,
-        );
+        unpack(wide::ray_triangle(s, ray, &idx.lanes(s, x), &mut out), h);
         copy_head(&out.t, t);
         copy_head(&out.u, u);
         copy_head(&out.v, v);
@@ -85,7 +256,7 @@ pub(super) fn ray_triangle_many<const W: usize>(
     let rest = xc.remainder();
     if !rest.is_empty() {
         let mut out = TriangleHitLanes::<W>::MISS;
-        let m = wide::ray_triangle_hits(ray, &TriangleLanes::gather_padded(rest), &mut out);
+        let m = wide::ray_triangle(s, ray, &TriangleLanes::gather_padded(rest), &mut out);
         unpack(m, hc.into_remainder());
         copy_head(&out.t, tc.into_remainder());
         copy_head(&out.u, uc.into_remainder());
@@ -94,41 +265,50 @@ pub(super) fn ray_triangle_many<const W: usize>(
 }
 
 #[inline(always)]
-pub(super) fn sphere_aabb_many<const W: usize>(s: &Sphere, boxes: &[Aabb], out: &mut [bool]) {
+pub(super) fn sphere_aabb_many<S: Simd<E = Real>, const W: usize>(
+    s: S,
+    sp: &Sphere,
+    boxes: &[Aabb],
+    out: &mut [bool],
+) {
+    let idx = AabbIdx::new(s);
     let mut bc = boxes.chunks_exact(W);
     let mut oc = out.chunks_exact_mut(W);
     for (b, o) in (&mut bc).zip(&mut oc) {
         let Ok(b) = <&[Aabb; W]>::try_from(b) else {
             continue;
         };
-        unpack(wide::sphere_aabb_hits(s, &AabbLanes::gather(b)), o);
+        unpack(wide::sphere_aabb(s, sp, &idx.lanes(s, b)), o);
     }
     let rest = bc.remainder();
     if !rest.is_empty() {
-        let m = wide::sphere_aabb_hits(s, &AabbLanes::<W>::gather_padded(rest));
+        let m = wide::sphere_aabb(s, sp, &AabbLanes::<W>::gather_padded(rest));
         unpack(m, oc.into_remainder());
     }
 }
 
 #[inline(always)]
-pub(super) fn sphere_aabb_pairs_many<const W: usize>(
+pub(super) fn sphere_aabb_pairs_many<S: Simd<E = Real>, const W: usize>(
+    s: S,
     spheres: &[Sphere],
     boxes: &[Aabb],
     out: &mut [bool],
 ) {
+    let (si, bi) = (SphereIdx::new(s), AabbIdx::new(s));
     let mut sc = spheres.chunks_exact(W);
     let mut bc = boxes.chunks_exact(W);
     let mut oc = out.chunks_exact_mut(W);
-    for ((s, b), o) in (&mut sc).zip(&mut bc).zip(&mut oc) {
-        let (Ok(s), Ok(b)) = (<&[Sphere; W]>::try_from(s), <&[Aabb; W]>::try_from(b)) else {
+    for ((sp, b), o) in (&mut sc).zip(&mut bc).zip(&mut oc) {
+        let (Ok(sp), Ok(b)) = (<&[Sphere; W]>::try_from(sp), <&[Aabb; W]>::try_from(b)) else {
             continue;
         };
-        let m = wide::sphere_aabb_pairs_hits(&SphereLanes::gather(s), &AabbLanes::gather(b));
+        let m = wide::sphere_aabb_pairs(s, &si.lanes(s, sp), &bi.lanes(s, b));
         unpack(m, o);
     }
     let (rs, rb) = (sc.remainder(), bc.remainder());
     if !rs.is_empty() {
-        let m = wide::sphere_aabb_pairs_hits(
+        let m = wide::sphere_aabb_pairs(
+            s,
             &SphereLanes::<W>::gather_padded(rs),
             &AabbLanes::<W>::gather_padded(rb),
         );
@@ -137,24 +317,36 @@ pub(super) fn sphere_aabb_pairs_many<const W: usize>(
 }
 
 #[inline(always)]
-pub(super) fn aabb_aabb_many<const W: usize>(a: &Aabb, boxes: &[Aabb], out: &mut [bool]) {
+pub(super) fn aabb_aabb_many<S: Simd<E = Real>, const W: usize>(
+    s: S,
+    a: &Aabb,
+    boxes: &[Aabb],
+    out: &mut [bool],
+) {
+    let idx = AabbIdx::new(s);
     let mut bc = boxes.chunks_exact(W);
     let mut oc = out.chunks_exact_mut(W);
     for (b, o) in (&mut bc).zip(&mut oc) {
         let Ok(b) = <&[Aabb; W]>::try_from(b) else {
             continue;
         };
-        unpack(wide::aabb_aabb_hits(a, &AabbLanes::gather(b)), o);
+        unpack(wide::aabb_aabb(s, a, &idx.lanes(s, b)), o);
     }
     let rest = bc.remainder();
     if !rest.is_empty() {
-        let m = wide::aabb_aabb_hits(a, &AabbLanes::<W>::gather_padded(rest));
+        let m = wide::aabb_aabb(s, a, &AabbLanes::<W>::gather_padded(rest));
         unpack(m, oc.into_remainder());
     }
 }
 
 #[inline(always)]
-pub(super) fn aabb_aabb_pairs_many<const W: usize>(a: &[Aabb], b: &[Aabb], out: &mut [bool]) {
+pub(super) fn aabb_aabb_pairs_many<S: Simd<E = Real>, const W: usize>(
+    s: S,
+    a: &[Aabb],
+    b: &[Aabb],
+    out: &mut [bool],
+) {
+    let idx = AabbIdx::new(s);
     let mut ac = a.chunks_exact(W);
     let mut bc = b.chunks_exact(W);
     let mut oc = out.chunks_exact_mut(W);
@@ -162,14 +354,13 @@ pub(super) fn aabb_aabb_pairs_many<const W: usize>(a: &[Aabb], b: &[Aabb], out: 
         let (Ok(a), Ok(b)) = (<&[Aabb; W]>::try_from(a), <&[Aabb; W]>::try_from(b)) else {
             continue;
         };
-        unpack(
-            wide::aabb_aabb_pairs_hits(&AabbLanes::gather(a), &AabbLanes::gather(b)),
-            o,
-        );
+        let m = wide::aabb_aabb_pairs(s, &idx.lanes(s, a), &idx.lanes(s, b));
+        unpack(m, o);
     }
     let (ra, rb) = (ac.remainder(), bc.remainder());
     if !ra.is_empty() {
-        let m = wide::aabb_aabb_pairs_hits(
+        let m = wide::aabb_aabb_pairs(
+            s,
             &AabbLanes::<W>::gather_padded(ra),
             &AabbLanes::<W>::gather_padded(rb),
         );

@@ -3,13 +3,8 @@
 
 use super::super::geom::{Aabb, Ray, Sphere, Triangle};
 use super::super::Real;
-use super::lanes::{AabbLanes, SphereLanes, TriangleHitLanes, TriangleLanes, WidthCheck};
+use super::lanes::{lane3, AabbLanes, SphereLanes, TriangleHitLanes, TriangleLanes, WidthCheck};
 use super::scalar::{aabb_aabb_raw, ray_aabb_raw, ray_triangle_raw, sphere_aabb_raw};
-
-#[inline(always)]
-fn lane3<const W: usize>(v: &[[Real; W]; 3], l: usize) -> [Real; 3] {
-    [v[0][l], v[1][l], v[2][l]]
-}
 
 pub(super) fn ray_aabb<const W: usize>(ray: &Ray, b: &AabbLanes<W>, t_out: &mut [Real; W]) -> u32 {
     #[allow(clippy::let_unit_value)]

@@ -25,6 +25,12 @@ fn put3<const W: usize>(dst: &mut [[Real; W]; 3], lane: usize, v: Vec3) {
     dst[2][lane] = v.z;
 }
 
+/// Lane `l` of an axis-major triple.
+#[inline(always)]
+pub(super) fn lane3<const W: usize>(v: &[[Real; W]; 3], l: usize) -> [Real; 3] {
+    [v[0][l], v[1][l], v[2][l]]
+}
+
 #[inline(always)]
 fn get3<const W: usize>(src: &[[Real; W]; 3], lane: usize) -> Vec3 {
     Vec3::new(src[0][lane], src[1][lane], src[2][lane])

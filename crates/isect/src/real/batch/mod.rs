@@ -45,12 +45,20 @@
 use super::geom::{Aabb, Ray, Sphere, Triangle};
 use super::Real;
 
+#[cfg(target_arch = "x86_64")]
 mod drivers;
 mod fallback;
 mod lanes;
 pub mod scalar;
+// The AVX-512 target features and intrinsics are stable since Rust 1.89; the workspace
+// `rust-version` (1.80) predates them, so these modules state their own minimum.
+#[cfg(target_arch = "x86_64")]
+#[clippy::msrv = "1.89"]
+mod simd;
+#[cfg(target_arch = "x86_64")]
 mod wide;
 #[cfg(target_arch = "x86_64")]
+#[clippy::msrv = "1.89"]
 mod x86;
 
 pub use lanes::{AabbLanes, SphereLanes, TriangleHitLanes, TriangleLanes};
@@ -77,7 +85,8 @@ static FEATURES: AtomicU8 = AtomicU8::new(0);
 #[cfg(target_arch = "x86_64")]
 fn detect() -> u8 {
     let avx2 = std::arch::is_x86_feature_detected!("avx2");
-    let avx512 = std::arch::is_x86_feature_detected!("avx512f")
+    let avx512 = avx2
+        && std::arch::is_x86_feature_detected!("avx512f")
         && std::arch::is_x86_feature_detected!("avx512vl")
         && std::arch::is_x86_feature_detected!("avx512bw")
         && std::arch::is_x86_feature_detected!("avx512dq");

@@ -194,7 +194,7 @@ pub(super) fn sphere_aabb_raw(c: [Real; 3], r: Real, min: [Real; 3], max: [Real;
     for i in 0..3 {
         // `max_sel(0, x)` returns `x` when `x` is NaN, so NaN reaches `d` and misses.
         let e = max_sel(0.0, min[i] - c[i]) + max_sel(0.0, c[i] - max[i]);
-        d = d + e * e;
+        d += e * e;
     }
     d <= r * r
 }

@@ -1,217 +1,295 @@
-//! The kernels' wide bodies: branch-free loops over the `W` lanes, axis by axis, written with
-//! the same operations in the same order as [`super::scalar`]. They are `#[inline(always)]`
-//! and are instantiated inside `#[target_feature]` functions (see `x86.rs`), where LLVM turns
-//! each lane loop into AVX2 or AVX-512 instructions. Every operation is an IEEE add,
-//! subtract, multiply, divide, compare or select, so the vector code rounds exactly like the
-//! scalar formula.
+//! The kernels' wide bodies, generic over a vector token [`Simd`]: the lanes are processed
+//! one vector (`S::LANES` lanes) at a time with the operations of [`super::scalar`] in the
+//! same order, so every lane rounds exactly like the scalar formula. Lanes left over when
+//! `W` is not a multiple of `S::LANES` go through the scalar formula itself.
+//!
+//! `#[inline(always)]`: they are instantiated inside the `#[target_feature]` functions of
+//! `x86.rs`, where each token method becomes one instruction.
+
+// Lane and axis loops index several arrays by the same lane or axis.
+#![allow(clippy::needless_range_loop)]
 
 use super::super::geom::{Aabb, Ray, Sphere};
 use super::super::Real;
-use super::lanes::{AabbLanes, SphereLanes, TriangleHitLanes, TriangleLanes, WidthCheck};
-use super::scalar::{max_sel, min_sel, ordered, SLAB_WIDEN};
+use super::lanes::{lane3, AabbLanes, SphereLanes, TriangleHitLanes, TriangleLanes, WidthCheck};
+use super::scalar::{aabb_aabb_raw, ray_aabb_raw, ray_triangle_raw, sphere_aabb_raw, SLAB_WIDEN};
+use super::simd::Simd;
 
-/// Packs per-lane booleans into the `u32` hit mask (bit `l` = lane `l`).
+/// Ray/AABB slabs (see [`super::scalar::ray_aabb`]).
 #[inline(always)]
-fn pack<const W: usize>(hit: &[bool; W]) -> u32 {
-    let mut m = 0u32;
-    for (l, &h) in hit.iter().enumerate() {
-        m |= (h as u32) << l;
-    }
-    m
-}
-
-/// Ray/AABB slabs, lane-wise (see [`super::scalar::ray_aabb`]).
-#[inline(always)]
-pub(super) fn ray_aabb_hits<const W: usize>(
+pub(super) fn ray_aabb<S: Simd<E = Real>, const W: usize>(
+    s: S,
     ray: &Ray,
     b: &AabbLanes<W>,
     t_out: &mut [Real; W],
-) -> [bool; W] {
+) -> u32 {
     #[allow(clippy::let_unit_value)]
     let () = WidthCheck::<W>::OK;
-    let o = ray.origin.to_array();
-    let inv = ray.inv_dir.to_array();
-    let mut tnear = [ray.t_min; W];
-    let mut tfar = [ray.t_max; W];
-    let mut ok = [true; W];
-    for i in 0..3 {
-        let (min, max) = (&b.min[i], &b.max[i]);
-        if ray.parallel[i] {
-            for l in 0..W {
-                ok[l] &= (min[l] <= o[i]) & (o[i] <= max[l]);
-            }
-        } else {
-            for l in 0..W {
-                let a = (min[l] - o[i]) * inv[i];
-                let c = (max[l] - o[i]) * inv[i];
-                let lo = min_sel(a, c);
-                let hi = max_sel(c, a);
-                let lo = lo - lo.abs() * SLAB_WIDEN;
-                let hi = hi + hi.abs() * SLAB_WIDEN;
-                ok[l] &= ordered(lo, hi);
-                tnear[l] = max_sel(lo, tnear[l]);
-                tfar[l] = min_sel(hi, tfar[l]);
+    let (o, inv) = (ray.origin.to_array(), ray.inv_dir.to_array());
+    let ov = [s.splat(o[0]), s.splat(o[1]), s.splat(o[2])];
+    let iv = [s.splat(inv[0]), s.splat(inv[1]), s.splat(inv[2])];
+    let (tmin, tmax) = (s.splat(ray.t_min), s.splat(ray.t_max));
+    let (g, inf) = (s.splat(SLAB_WIDEN), s.splat(Real::INFINITY));
+    let mut mask = 0u32;
+    let mut c = 0;
+    while c + S::LANES <= W {
+        let (mut tnear, mut tfar, mut ok) = (tmin, tmax, s.all());
+        for i in 0..3 {
+            let mn = s.load(&b.min[i], c);
+            let mx = s.load(&b.max[i], c);
+            if ray.parallel[i] {
+                ok = s.and(ok, s.and(s.le(mn, ov[i]), s.le(ov[i], mx)));
+            } else {
+                let a = s.mul(s.sub(mn, ov[i]), iv[i]);
+                let bb = s.mul(s.sub(mx, ov[i]), iv[i]);
+                let lo = s.min(a, bb);
+                let hi = s.max(bb, a);
+                let lo = s.sub(lo, s.mul(s.abs(lo), g));
+                let hi = s.add(hi, s.mul(s.abs(hi), g));
+                ok = s.and(ok, s.ord(lo, hi));
+                tnear = s.max(lo, tnear);
+                tfar = s.min(hi, tfar);
             }
         }
+        let hit = s.and(ok, s.le(tnear, tfar));
+        s.store(&mut t_out[..], c, s.select(hit, tnear, inf));
+        mask |= s.bits(hit) << c;
+        c += S::LANES;
     }
-    let mut hit = [false; W];
-    for l in 0..W {
-        hit[l] = ok[l] & (tnear[l] <= tfar[l]);
-        t_out[l] = if hit[l] { tnear[l] } else { Real::INFINITY };
+    for l in c..W {
+        let (h, t) = ray_aabb_raw(ray, lane3(&b.min, l), lane3(&b.max, l));
+        t_out[l] = t;
+        mask |= (h as u32) << l;
     }
-    hit
+    mask
 }
 
-/// Ray/triangle Möller–Trumbore, lane-wise (see [`super::scalar::ray_triangle`]).
+/// `a × b` on vectors, component formula of [`super::scalar`].
 #[inline(always)]
-pub(super) fn ray_triangle_hits<const W: usize>(
+fn cross<S: Simd>(s: S, a: [S::V; 3], b: [S::V; 3]) -> [S::V; 3] {
+    [
+        s.sub(s.mul(a[1], b[2]), s.mul(a[2], b[1])),
+        s.sub(s.mul(a[2], b[0]), s.mul(a[0], b[2])),
+        s.sub(s.mul(a[0], b[1]), s.mul(a[1], b[0])),
+    ]
+}
+
+/// `(a.x·b.x + a.y·b.y) + a.z·b.z` on vectors.
+#[inline(always)]
+fn dot<S: Simd>(s: S, a: [S::V; 3], b: [S::V; 3]) -> S::V {
+    s.add(
+        s.add(s.mul(a[0], b[0]), s.mul(a[1], b[1])),
+        s.mul(a[2], b[2]),
+    )
+}
+
+#[inline(always)]
+fn sub3<S: Simd>(s: S, a: [S::V; 3], b: [S::V; 3]) -> [S::V; 3] {
+    [s.sub(a[0], b[0]), s.sub(a[1], b[1]), s.sub(a[2], b[2])]
+}
+
+#[inline(always)]
+fn load3<S: Simd<E = Real>, const W: usize>(s: S, v: &[[Real; W]; 3], c: usize) -> [S::V; 3] {
+    [s.load(&v[0], c), s.load(&v[1], c), s.load(&v[2], c)]
+}
+
+/// Ray/triangle Möller–Trumbore (see [`super::scalar::ray_triangle`]).
+#[inline(always)]
+pub(super) fn ray_triangle<S: Simd<E = Real>, const W: usize>(
+    s: S,
     ray: &Ray,
     tr: &TriangleLanes<W>,
     out: &mut TriangleHitLanes<W>,
-) -> [bool; W] {
+) -> u32 {
     #[allow(clippy::let_unit_value)]
     let () = WidthCheck::<W>::OK;
-    let o = ray.origin.to_array();
-    let d = ray.dir.to_array();
-    let (t_min, t_max) = (ray.t_min, ray.t_max);
-    let mut hit = [false; W];
-    for l in 0..W {
-        let e1 = [
-            tr.v1[0][l] - tr.v0[0][l],
-            tr.v1[1][l] - tr.v0[1][l],
-            tr.v1[2][l] - tr.v0[2][l],
-        ];
-        let e2 = [
-            tr.v2[0][l] - tr.v0[0][l],
-            tr.v2[1][l] - tr.v0[1][l],
-            tr.v2[2][l] - tr.v0[2][l],
-        ];
-        let q = [
-            d[1] * e2[2] - d[2] * e2[1],
-            d[2] * e2[0] - d[0] * e2[2],
-            d[0] * e2[1] - d[1] * e2[0],
-        ];
-        let a = e1[0] * q[0] + e1[1] * q[1] + e1[2] * q[2];
-        let s = [o[0] - tr.v0[0][l], o[1] - tr.v0[1][l], o[2] - tr.v0[2][l]];
-        let r = [
-            s[1] * e1[2] - s[2] * e1[1],
-            s[2] * e1[0] - s[0] * e1[2],
-            s[0] * e1[1] - s[1] * e1[0],
-        ];
-        let u = s[0] * q[0] + s[1] * q[1] + s[2] * q[2];
-        let v = d[0] * r[0] + d[1] * r[1] + d[2] * r[2];
-        let t = e2[0] * r[0] + e2[1] * r[1] + e2[2] * r[2];
-        let neg = a < 0.0;
-        let a = if neg { -a } else { a };
-        let u = if neg { -u } else { u };
-        let v = if neg { -v } else { v };
-        let t = if neg { -t } else { t };
-        let h = (a != 0.0)
-            & (u >= 0.0)
-            & (v >= 0.0)
-            & (u + v <= a)
-            & (t >= t_min * a)
-            & (t <= t_max * a);
-        let f = 1.0 / a;
-        hit[l] = h;
-        out.t[l] = if h { t * f } else { Real::INFINITY };
-        out.u[l] = if h { u * f } else { 0.0 };
-        out.v[l] = if h { v * f } else { 0.0 };
+    let (o, d) = (ray.origin.to_array(), ray.dir.to_array());
+    let ov = [s.splat(o[0]), s.splat(o[1]), s.splat(o[2])];
+    let dv = [s.splat(d[0]), s.splat(d[1]), s.splat(d[2])];
+    let (tmin, tmax) = (s.splat(ray.t_min), s.splat(ray.t_max));
+    let (zero, one, inf) = (s.splat(0.0), s.splat(1.0), s.splat(Real::INFINITY));
+    let mut mask = 0u32;
+    let mut c = 0;
+    while c + S::LANES <= W {
+        let v0 = load3(s, &tr.v0, c);
+        let e1 = sub3(s, load3(s, &tr.v1, c), v0);
+        let e2 = sub3(s, load3(s, &tr.v2, c), v0);
+        let q = cross(s, dv, e2);
+        let a = dot(s, e1, q);
+        let sv = sub3(s, ov, v0);
+        let r = cross(s, sv, e1);
+        let u = dot(s, sv, q);
+        let v = dot(s, dv, r);
+        let t = dot(s, e2, r);
+        let neg = s.lt(a, zero);
+        let a = s.select(neg, s.neg(a), a);
+        let u = s.select(neg, s.neg(u), u);
+        let v = s.select(neg, s.neg(v), v);
+        let t = s.select(neg, s.neg(t), t);
+        let hit = s.and(
+            s.and(
+                s.and(s.ne(a, zero), s.ge(u, zero)),
+                s.and(s.ge(v, zero), s.le(s.add(u, v), a)),
+            ),
+            s.and(s.ge(t, s.mul(tmin, a)), s.le(t, s.mul(tmax, a))),
+        );
+        let f = s.div(one, a);
+        s.store(&mut out.t[..], c, s.select(hit, s.mul(t, f), inf));
+        s.store(&mut out.u[..], c, s.select(hit, s.mul(u, f), zero));
+        s.store(&mut out.v[..], c, s.select(hit, s.mul(v, f), zero));
+        mask |= s.bits(hit) << c;
+        c += S::LANES;
     }
-    hit
+    for l in c..W {
+        let (h, t, u, v) = ray_triangle_raw(
+            o,
+            d,
+            ray.t_min,
+            ray.t_max,
+            lane3(&tr.v0, l),
+            lane3(&tr.v1, l),
+            lane3(&tr.v2, l),
+        );
+        (out.t[l], out.u[l], out.v[l]) = (t, u, v);
+        mask |= (h as u32) << l;
+    }
+    mask
+}
+
+/// Arvo's squared distance of one axis, added to `d`.
+#[inline(always)]
+fn arvo_axis<S: Simd<E = Real>>(s: S, d: S::V, c: S::V, mn: S::V, mx: S::V) -> S::V {
+    let zero = s.splat(0.0);
+    let e = s.add(s.max(zero, s.sub(mn, c)), s.max(zero, s.sub(c, mx)));
+    s.add(d, s.mul(e, e))
 }
 
 /// Arvo's sphere/AABB, one sphere against `W` boxes (see [`super::scalar::sphere_aabb`]).
 #[inline(always)]
-pub(super) fn sphere_aabb_hits<const W: usize>(s: &Sphere, b: &AabbLanes<W>) -> [bool; W] {
+pub(super) fn sphere_aabb<S: Simd<E = Real>, const W: usize>(
+    s: S,
+    sp: &Sphere,
+    b: &AabbLanes<W>,
+) -> u32 {
     #[allow(clippy::let_unit_value)]
     let () = WidthCheck::<W>::OK;
-    let c = s.center.to_array();
-    let rr = s.radius * s.radius;
-    let mut d = [0.0; W];
-    for i in 0..3 {
-        for l in 0..W {
-            let e = max_sel(0.0, b.min[i][l] - c[i]) + max_sel(0.0, c[i] - b.max[i][l]);
-            d[l] = d[l] + e * e;
+    let c3 = sp.center.to_array();
+    let cv = [s.splat(c3[0]), s.splat(c3[1]), s.splat(c3[2])];
+    let rr = s.splat(sp.radius * sp.radius);
+    let mut mask = 0u32;
+    let mut c = 0;
+    while c + S::LANES <= W {
+        let mut d = s.splat(0.0);
+        for i in 0..3 {
+            d = arvo_axis(s, d, cv[i], s.load(&b.min[i], c), s.load(&b.max[i], c));
         }
+        mask |= s.bits(s.le(d, rr)) << c;
+        c += S::LANES;
     }
-    let mut hit = [false; W];
-    for l in 0..W {
-        hit[l] = d[l] <= rr;
+    for l in c..W {
+        let h = sphere_aabb_raw(c3, sp.radius, lane3(&b.min, l), lane3(&b.max, l));
+        mask |= (h as u32) << l;
     }
-    hit
+    mask
 }
 
 /// Arvo's sphere/AABB, lane `l` sphere against lane `l` box.
 #[inline(always)]
-pub(super) fn sphere_aabb_pairs_hits<const W: usize>(
-    s: &SphereLanes<W>,
+pub(super) fn sphere_aabb_pairs<S: Simd<E = Real>, const W: usize>(
+    s: S,
+    sp: &SphereLanes<W>,
     b: &AabbLanes<W>,
-) -> [bool; W] {
+) -> u32 {
     #[allow(clippy::let_unit_value)]
     let () = WidthCheck::<W>::OK;
-    let mut d = [0.0; W];
-    for i in 0..3 {
-        for l in 0..W {
-            let c = s.center[i][l];
-            let e = max_sel(0.0, b.min[i][l] - c) + max_sel(0.0, c - b.max[i][l]);
-            d[l] = d[l] + e * e;
+    let mut mask = 0u32;
+    let mut c = 0;
+    while c + S::LANES <= W {
+        let mut d = s.splat(0.0);
+        for i in 0..3 {
+            let cv = s.load(&sp.center[i], c);
+            d = arvo_axis(s, d, cv, s.load(&b.min[i], c), s.load(&b.max[i], c));
         }
+        let r = s.load(&sp.radius, c);
+        mask |= s.bits(s.le(d, s.mul(r, r))) << c;
+        c += S::LANES;
     }
-    let mut hit = [false; W];
-    for l in 0..W {
-        hit[l] = d[l] <= s.radius[l] * s.radius[l];
+    for l in c..W {
+        let h = sphere_aabb_raw(
+            lane3(&sp.center, l),
+            sp.radius[l],
+            lane3(&b.min, l),
+            lane3(&b.max, l),
+        );
+        mask |= (h as u32) << l;
     }
-    hit
+    mask
 }
 
 /// AABB/AABB, one box against `W` boxes (see [`super::scalar::aabb_aabb`]).
 #[inline(always)]
-pub(super) fn aabb_aabb_hits<const W: usize>(a: &Aabb, b: &AabbLanes<W>) -> [bool; W] {
+pub(super) fn aabb_aabb<S: Simd<E = Real>, const W: usize>(
+    s: S,
+    a: &Aabb,
+    b: &AabbLanes<W>,
+) -> u32 {
     #[allow(clippy::let_unit_value)]
     let () = WidthCheck::<W>::OK;
-    let amin = a.min.to_array();
-    let amax = a.max.to_array();
-    let mut hit = [true; W];
-    for i in 0..3 {
-        for l in 0..W {
-            hit[l] &= (amin[i] <= b.max[i][l]) & (b.min[i][l] <= amax[i]);
+    let (amin, amax) = (a.min.to_array(), a.max.to_array());
+    let lo = [s.splat(amin[0]), s.splat(amin[1]), s.splat(amin[2])];
+    let hi = [s.splat(amax[0]), s.splat(amax[1]), s.splat(amax[2])];
+    let mut mask = 0u32;
+    let mut c = 0;
+    while c + S::LANES <= W {
+        let mut ok = s.all();
+        for i in 0..3 {
+            let m = s.and(
+                s.le(lo[i], s.load(&b.max[i], c)),
+                s.le(s.load(&b.min[i], c), hi[i]),
+            );
+            ok = s.and(ok, m);
         }
+        mask |= s.bits(ok) << c;
+        c += S::LANES;
     }
-    hit
+    for l in c..W {
+        let h = aabb_aabb_raw(amin, amax, lane3(&b.min, l), lane3(&b.max, l));
+        mask |= (h as u32) << l;
+    }
+    mask
 }
 
 /// AABB/AABB, lane `l` against lane `l`.
 #[inline(always)]
-pub(super) fn aabb_aabb_pairs_hits<const W: usize>(
+pub(super) fn aabb_aabb_pairs<S: Simd<E = Real>, const W: usize>(
+    s: S,
     a: &AabbLanes<W>,
     b: &AabbLanes<W>,
-) -> [bool; W] {
+) -> u32 {
     #[allow(clippy::let_unit_value)]
     let () = WidthCheck::<W>::OK;
-    let mut hit = [true; W];
-    for i in 0..3 {
-        for l in 0..W {
-            hit[l] &= (a.min[i][l] <= b.max[i][l]) & (b.min[i][l] <= a.max[i][l]);
+    let mut mask = 0u32;
+    let mut c = 0;
+    while c + S::LANES <= W {
+        let mut ok = s.all();
+        for i in 0..3 {
+            let m = s.and(
+                s.le(s.load(&a.min[i], c), s.load(&b.max[i], c)),
+                s.le(s.load(&b.min[i], c), s.load(&a.max[i], c)),
+            );
+            ok = s.and(ok, m);
         }
+        mask |= s.bits(ok) << c;
+        c += S::LANES;
     }
-    hit
+    for l in c..W {
+        let h = aabb_aabb_raw(
+            lane3(&a.min, l),
+            lane3(&a.max, l),
+            lane3(&b.min, l),
+            lane3(&b.max, l),
+        );
+        mask |= (h as u32) << l;
+    }
+    mask
 }
-
-/// Defines the mask-returning form of a `*_hits` body.
-macro_rules! masked {
-    ($name:ident, $hits:ident, ($($arg:ident: $ty:ty),*)) => {
-        /// The `*_hits` body packed into a lane mask.
-        #[inline(always)]
-        pub(super) fn $name<const W: usize>($($arg: $ty),*) -> u32 {
-            pack(&$hits::<W>($($arg),*))
-        }
-    };
-}
-
-masked!(ray_aabb, ray_aabb_hits, (ray: &Ray, b: &AabbLanes<W>, t_out: &mut [Real; W]));
-masked!(ray_triangle, ray_triangle_hits, (ray: &Ray, tr: &TriangleLanes<W>, out: &mut TriangleHitLanes<W>));
-masked!(sphere_aabb, sphere_aabb_hits, (s: &Sphere, b: &AabbLanes<W>));
-masked!(sphere_aabb_pairs, sphere_aabb_pairs_hits, (s: &SphereLanes<W>, b: &AabbLanes<W>));
-masked!(aabb_aabb, aabb_aabb_hits, (a: &Aabb, b: &AabbLanes<W>));
-masked!(aabb_aabb_pairs, aabb_aabb_pairs_hits, (a: &AabbLanes<W>, b: &AabbLanes<W>));

@@ -1,26 +1,57 @@
-//! The wide bodies instantiated with x86 target features: the same source as the portable
-//! code, compiled for AVX2 (256-bit) and for AVX-512 (512-bit). Each function is `unsafe`
-//! only because its caller must have checked the CPU features (see `Backend::resolve`); the
-//! bodies themselves contain no unsafe operation.
+//! The wide bodies instantiated with x86 target features. Each function is `unsafe` only
+//! because its caller must have checked the CPU features (`Backend::resolve` does); inside,
+//! the vector tokens of `simd.rs` are made once and the kernels of `wide.rs` and `drivers.rs`
+//! run on them. A kernel whose `W` is a multiple of the wide register's lane count runs on
+//! the wide token, otherwise on the narrow one (AVX2 registers), with any leftover lanes
+//! through the scalar formula.
 
 macro_rules! backend {
-    ($name:ident, $features:literal, $width:expr) => {
+    ($name:ident, $features:literal, $wide:ident, $narrow:ident) => {
         pub(super) mod $name {
             use super::super::super::geom::{Aabb, Ray, Sphere, Triangle};
             use super::super::super::Real;
             use super::super::lanes::{AabbLanes, SphereLanes, TriangleHitLanes, TriangleLanes};
+            use super::super::simd::{Simd, Tokens};
             use super::super::{drivers, wide};
 
-            /// Lanes per group in this backend's slice drivers: one register of `Real`.
-            const WIDTH: usize = $width;
+            type Wide = <Real as Tokens>::$wide;
+            type Narrow = <Real as Tokens>::$narrow;
 
+            /// Lanes per group in this backend's slice drivers: one wide register.
+            const WIDTH: usize = <Wide as Simd>::LANES;
+
+            /// Runs `$body` with the wide token (when `W` fits it) or the narrow one.
+            macro_rules! pick {
+                ($w:ident, |$s:ident| $body:expr) => {{
+                    // SAFETY: every function of this module is `unsafe` with the contract
+                    // that the CPU has the features it enables, which include those both
+                    // tokens need.
+                    let (wide_tok, narrow_tok) =
+                        unsafe { (Wide::new_unchecked(), Narrow::new_unchecked()) };
+                    if $w % <Wide as Simd>::LANES == 0 {
+                        let $s = wide_tok;
+                        $body
+                    } else {
+                        let $s = narrow_tok;
+                        $body
+                    }
+                }};
+            }
+
+            /// The wide token alone (the drivers group by `WIDTH`).
+            macro_rules! wide_tok {
+                () => {
+                    // SAFETY: as in `pick!`: the caller guarantees the enabled features.
+                    unsafe { Wide::new_unchecked() }
+                };
+            }
             #[target_feature(enable = $features)]
             pub(in super::super) unsafe fn ray_aabb<const W: usize>(
                 ray: &Ray,
                 b: &AabbLanes<W>,
                 t: &mut [Real; W],
             ) -> u32 {
-                wide::ray_aabb(ray, b, t)
+                pick!(W, |s| wide::ray_aabb(s, ray, b, t))
             }
 
             #[target_feature(enable = $features)]
@@ -29,7 +60,7 @@ macro_rules! backend {
                 tr: &TriangleLanes<W>,
                 out: &mut TriangleHitLanes<W>,
             ) -> u32 {
-                wide::ray_triangle(ray, tr, out)
+                pick!(W, |s| wide::ray_triangle(s, ray, tr, out))
             }
 
             #[target_feature(enable = $features)]
@@ -37,7 +68,7 @@ macro_rules! backend {
                 s: &Sphere,
                 b: &AabbLanes<W>,
             ) -> u32 {
-                wide::sphere_aabb(s, b)
+                pick!(W, |tok| wide::sphere_aabb(tok, s, b))
             }
 
             #[target_feature(enable = $features)]
@@ -45,7 +76,7 @@ macro_rules! backend {
                 s: &SphereLanes<W>,
                 b: &AabbLanes<W>,
             ) -> u32 {
-                wide::sphere_aabb_pairs(s, b)
+                pick!(W, |tok| wide::sphere_aabb_pairs(tok, s, b))
             }
 
             #[target_feature(enable = $features)]
@@ -53,7 +84,7 @@ macro_rules! backend {
                 a: &Aabb,
                 b: &AabbLanes<W>,
             ) -> u32 {
-                wide::aabb_aabb(a, b)
+                pick!(W, |s| wide::aabb_aabb(s, a, b))
             }
 
             #[target_feature(enable = $features)]
@@ -61,7 +92,7 @@ macro_rules! backend {
                 a: &AabbLanes<W>,
                 b: &AabbLanes<W>,
             ) -> u32 {
-                wide::aabb_aabb_pairs(a, b)
+                pick!(W, |s| wide::aabb_aabb_pairs(s, a, b))
             }
 
             #[target_feature(enable = $features)]
@@ -71,7 +102,7 @@ macro_rules! backend {
                 hit: &mut [bool],
                 t: &mut [Real],
             ) {
-                drivers::ray_aabb_many::<WIDTH>(ray, boxes, hit, t)
+                drivers::ray_aabb_many::<Wide, WIDTH>(wide_tok!(), ray, boxes, hit, t)
             }
 
             #[target_feature(enable = $features)]
@@ -83,7 +114,7 @@ macro_rules! backend {
                 u: &mut [Real],
                 v: &mut [Real],
             ) {
-                drivers::ray_triangle_many::<WIDTH>(ray, tris, hit, t, u, v)
+                drivers::ray_triangle_many::<Wide, WIDTH>(wide_tok!(), ray, tris, hit, t, u, v)
             }
 
             #[target_feature(enable = $features)]
@@ -92,7 +123,7 @@ macro_rules! backend {
                 boxes: &[Aabb],
                 out: &mut [bool],
             ) {
-                drivers::sphere_aabb_many::<WIDTH>(s, boxes, out)
+                drivers::sphere_aabb_many::<Wide, WIDTH>(wide_tok!(), s, boxes, out)
             }
 
             #[target_feature(enable = $features)]
@@ -101,7 +132,7 @@ macro_rules! backend {
                 boxes: &[Aabb],
                 out: &mut [bool],
             ) {
-                drivers::sphere_aabb_pairs_many::<WIDTH>(spheres, boxes, out)
+                drivers::sphere_aabb_pairs_many::<Wide, WIDTH>(wide_tok!(), spheres, boxes, out)
             }
 
             #[target_feature(enable = $features)]
@@ -110,7 +141,7 @@ macro_rules! backend {
                 boxes: &[Aabb],
                 out: &mut [bool],
             ) {
-                drivers::aabb_aabb_many::<WIDTH>(a, boxes, out)
+                drivers::aabb_aabb_many::<Wide, WIDTH>(wide_tok!(), a, boxes, out)
             }
 
             #[target_feature(enable = $features)]
@@ -119,15 +150,16 @@ macro_rules! backend {
                 b: &[Aabb],
                 out: &mut [bool],
             ) {
-                drivers::aabb_aabb_pairs_many::<WIDTH>(a, b, out)
+                drivers::aabb_aabb_pairs_many::<Wide, WIDTH>(wide_tok!(), a, b, out)
             }
         }
     };
 }
 
-backend!(avx2, "avx2", 32 / core::mem::size_of::<Real>());
+backend!(avx2, "avx2", Avx2, Avx2);
 backend!(
     avx512,
-    "avx512f,avx512vl,avx512bw,avx512dq",
-    64 / core::mem::size_of::<Real>()
+    "avx512f,avx512vl,avx512bw,avx512dq,avx2",
+    Avx512,
+    Avx2
 );
