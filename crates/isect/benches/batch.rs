@@ -622,21 +622,24 @@ fn part2() {
                 black_box(hit[BIG / 3]);
             },
         );
-        report(
-            "batch_ray_aabb_many",
-            &format!("64K in-cache best({best})"),
-            0.5,
-            SMALL,
-            || {
-                batch::ray_aabb_many(
-                    &ray,
-                    black_box(&boxes[..SMALL]),
-                    &mut hit[..SMALL],
-                    &mut t[..SMALL],
-                )
-                .unwrap();
-            },
-        );
+        for be in batch::available_backends() {
+            report(
+                "batch_ray_aabb_many",
+                &format!("64K in-cache {}", be.name()),
+                0.5,
+                SMALL,
+                || {
+                    batch::ray_aabb_many_with(
+                        be,
+                        &ray,
+                        black_box(&boxes[..SMALL]),
+                        &mut hit[..SMALL],
+                        &mut t[..SMALL],
+                    )
+                    .unwrap();
+                },
+            );
+        }
         driver_line("ray_aabb_many", ns, sz_box, copy);
     }
     // ray/triangle
@@ -660,23 +663,26 @@ fn part2() {
                 black_box(hit[BIG / 3]);
             },
         );
-        report(
-            "batch_ray_triangle_many",
-            &format!("64K in-cache best({best})"),
-            0.5,
-            SMALL,
-            || {
-                batch::ray_triangle_many(
-                    &ray,
-                    black_box(&tris[..SMALL]),
-                    &mut hit[..SMALL],
-                    &mut t[..SMALL],
-                    &mut u[..SMALL],
-                    &mut v[..SMALL],
-                )
-                .unwrap();
-            },
-        );
+        for be in batch::available_backends() {
+            report(
+                "batch_ray_triangle_many",
+                &format!("64K in-cache {}", be.name()),
+                0.5,
+                SMALL,
+                || {
+                    batch::ray_triangle_many_with(
+                        be,
+                        &ray,
+                        black_box(&tris[..SMALL]),
+                        &mut hit[..SMALL],
+                        &mut t[..SMALL],
+                        &mut u[..SMALL],
+                        &mut v[..SMALL],
+                    )
+                    .unwrap();
+                },
+            );
+        }
         driver_line("ray_triangle_many", ns, sz_tri, copy);
     }
     // sphere/AABB: one against many, then pairs
@@ -695,16 +701,23 @@ fn part2() {
                 black_box(out[BIG / 3]);
             },
         );
-        report(
-            "batch_sphere_aabb_many",
-            &format!("64K in-cache best({best})"),
-            0.5,
-            SMALL,
-            || {
-                batch::sphere_aabb_many(&sphere, black_box(&boxes[..SMALL]), &mut out[..SMALL])
+        for be in batch::available_backends() {
+            report(
+                "batch_sphere_aabb_many",
+                &format!("64K in-cache {}", be.name()),
+                0.5,
+                SMALL,
+                || {
+                    batch::sphere_aabb_many_with(
+                        be,
+                        &sphere,
+                        black_box(&boxes[..SMALL]),
+                        &mut out[..SMALL],
+                    )
                     .unwrap();
-            },
-        );
+                },
+            );
+        }
         driver_line("sphere_aabb_many", ns, sz_box, copy);
         drop(boxes);
         let pairs = tiled(
@@ -728,20 +741,23 @@ fn part2() {
                 black_box(out[BIG / 3]);
             },
         );
-        report(
-            "batch_sphere_aabb_pairs",
-            &format!("64K in-cache best({best})"),
-            0.5,
-            SMALL,
-            || {
-                batch::sphere_aabb_pairs_many(
-                    black_box(&ss[..SMALL]),
-                    black_box(&bs[..SMALL]),
-                    &mut out[..SMALL],
-                )
-                .unwrap();
-            },
-        );
+        for be in batch::available_backends() {
+            report(
+                "batch_sphere_aabb_pairs",
+                &format!("64K in-cache {}", be.name()),
+                0.5,
+                SMALL,
+                || {
+                    batch::sphere_aabb_pairs_many_with(
+                        be,
+                        black_box(&ss[..SMALL]),
+                        black_box(&bs[..SMALL]),
+                        &mut out[..SMALL],
+                    )
+                    .unwrap();
+                },
+            );
+        }
         driver_line("sphere_aabb_pairs_many", ns, sz_sph + sz_box, copy);
     }
     // AABB/AABB: one against many, then pairs
@@ -760,15 +776,23 @@ fn part2() {
                 black_box(out[BIG / 3]);
             },
         );
-        report(
-            "batch_aabb_aabb_many",
-            &format!("64K in-cache best({best})"),
-            0.5,
-            SMALL,
-            || {
-                batch::aabb_aabb_many(&qb, black_box(&boxes[..SMALL]), &mut out[..SMALL]).unwrap();
-            },
-        );
+        for be in batch::available_backends() {
+            report(
+                "batch_aabb_aabb_many",
+                &format!("64K in-cache {}", be.name()),
+                0.5,
+                SMALL,
+                || {
+                    batch::aabb_aabb_many_with(
+                        be,
+                        &qb,
+                        black_box(&boxes[..SMALL]),
+                        &mut out[..SMALL],
+                    )
+                    .unwrap();
+                },
+            );
+        }
         driver_line("aabb_aabb_many", ns, sz_box, copy);
         drop(boxes);
         let pairs = tiled(
@@ -789,20 +813,23 @@ fn part2() {
                 black_box(out[BIG / 3]);
             },
         );
-        report(
-            "batch_aabb_aabb_pairs",
-            &format!("64K in-cache best({best})"),
-            0.5,
-            SMALL,
-            || {
-                batch::aabb_aabb_pairs_many(
-                    black_box(&aa[..SMALL]),
-                    black_box(&bs[..SMALL]),
-                    &mut out[..SMALL],
-                )
-                .unwrap();
-            },
-        );
+        for be in batch::available_backends() {
+            report(
+                "batch_aabb_aabb_pairs",
+                &format!("64K in-cache {}", be.name()),
+                0.5,
+                SMALL,
+                || {
+                    batch::aabb_aabb_pairs_many_with(
+                        be,
+                        black_box(&aa[..SMALL]),
+                        black_box(&bs[..SMALL]),
+                        &mut out[..SMALL],
+                    )
+                    .unwrap();
+                },
+            );
+        }
         driver_line("aabb_aabb_pairs_many", ns, 2.0 * sz_box, copy);
     }
 }

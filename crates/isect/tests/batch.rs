@@ -192,6 +192,15 @@ macro_rules! batch_tests {
                 let t1 = c.2 .1.map_or(INF, |t| t as Real);
                 Ray::with_interval(v3(c.0), v3(c.1), c.2 .0 as Real, t1).unwrap()
             }
+            /// The ray of `c` turned toward `target` (its own direction if that is zero).
+            fn aimed(c: &RayCase, target: [f64; 3]) -> Ray {
+                let d = [0, 1, 2].map(|i| (target[i] - c.0[i]) as Real as f64);
+                if d.iter().all(|&x| x == 0.0) {
+                    ray_of(c)
+                } else {
+                    ray_of(&(c.0, d, c.2))
+                }
+            }
             fn box_of(c: &[[f64; 3]; 2]) -> Aabb {
                 Aabb {
                     min: v3(c[0]),
@@ -335,14 +344,21 @@ macro_rules! batch_tests {
             }
 
             proptest! {
-                #![proptest_config(ProptestConfig::with_cases(192))]
+                #![proptest_config(ProptestConfig::with_cases(2048))]
 
                 #[test]
                 fn ray_aabb_lanes_match_formula(
                     r in any_ray(),
+                    aim in any::<bool>(),
                     bs in prop::collection::vec(any_box(), W2),
                 ) {
-                    let ray = ray_of(&r);
+                    // Half the rays aim at the centre of lane 0's box (more hits).
+                    let ray = if aim {
+                        let c = [0, 1, 2].map(|i| 0.5 * (bs[0][0][i] + bs[0][1][i]));
+                        aimed(&r, c)
+                    } else {
+                        ray_of(&r)
+                    };
                     let boxes: Vec<Aabb> = bs.iter().map(box_of).collect();
                     check_ray_aabb::<W1>(&ray, &window(&boxes, 0));
                     check_ray_aabb::<W2>(&ray, &window(&boxes, 0));
@@ -351,9 +367,16 @@ macro_rules! batch_tests {
                 #[test]
                 fn ray_triangle_lanes_match_formula(
                     r in any_ray(),
+                    aim in any::<bool>(),
                     ts in prop::collection::vec(any_tri(), W2),
                 ) {
-                    let ray = ray_of(&r);
+                    // Half the rays aim at the centroid of lane 0's triangle (more hits).
+                    let ray = if aim {
+                        let c = [0, 1, 2].map(|i| (ts[0][0][i] + ts[0][1][i] + ts[0][2][i]) / 3.0);
+                        aimed(&r, c)
+                    } else {
+                        ray_of(&r)
+                    };
                     let tris: Vec<Triangle> = ts.iter().map(tri_of).collect();
                     check_ray_triangle::<W1>(&ray, &window(&tris, 0));
                     check_ray_triangle::<W2>(&ray, &window(&tris, 0));
@@ -605,6 +628,7 @@ macro_rules! batch_tests {
                 hostile_for::<W1>();
                 hostile_for::<W2>();
                 hostile_for::<{ W2 - 1 }>();
+                hostile_for::<32>();
             }
 
             #[test]
@@ -761,7 +785,7 @@ macro_rules! batch_tests {
             const LENGTHS: [usize; 13] = [0, 1, 3, 4, 5, 7, 8, 9, 15, 16, 17, 33, 1000];
 
             proptest! {
-                #![proptest_config(ProptestConfig::with_cases(6))]
+                #![proptest_config(ProptestConfig::with_cases(16))]
 
                 #[test]
                 fn drivers_match_lanes_and_formula(

@@ -1,8 +1,13 @@
 //! Wide bodies of the slice drivers: groups of `W` array-of-structures inputs are gathered
-//! into lanes (with the hardware gather: one instruction per coordinate and group), run
-//! through the wide kernel, and the mask is spread back into the output slices. A short
-//! tail is run as one padded group. `#[inline(always)]`, so the whole loop is compiled
-//! inside the caller's `#[target_feature]` function.
+//! into lanes with the hardware gather (one instruction per coordinate and group, reading
+//! only the fields, never struct padding), run through the wide kernel, and the mask is
+//! spread back into the output slices (an 8-lane table copy per byte of mask). A short tail
+//! is run as one padded group. `#[inline(always)]`, so the whole loop is compiled inside the
+//! caller's `#[target_feature]` function.
+//!
+//! Measured alternatives (AVX-512, `f32`, in-cache): LLVM's scalar-insert transpose of
+//! `AabbLanes::gather` was about 2× slower; a generic full-width load + two-source permute
+//! transpose was no faster than the gather (register pressure from its index tables).
 
 use super::super::geom::{Aabb, Ray, Sphere, Triangle};
 use super::super::{Real, Vec3};
@@ -81,6 +86,8 @@ unsafe fn gather3<S: Simd<E = Real>, const W: usize>(
 struct AabbIdx<S: Simd> {
     min: [S::I; 3],
     max: [S::I; 3],
+    /// The box is 8 `Real`s with the corners at elements 0-2 and 4-6 (`f32`): transposable.
+    rows8: bool,
 }
 
 impl<S: Simd<E = Real>> AabbIdx<S> {
@@ -90,9 +97,14 @@ impl<S: Simd<E = Real>> AabbIdx<S> {
             min: Vec3::ZERO,
             max: Vec3::ZERO,
         };
+        let at = |f: &Real| byte_offset(&p, f) / core::mem::size_of::<Real>();
+        let rows8 = core::mem::size_of::<Aabb>() == 8 * core::mem::size_of::<Real>()
+            && [at(&p.min.x), at(&p.min.y), at(&p.min.z)] == [0, 1, 2]
+            && [at(&p.max.x), at(&p.max.y), at(&p.max.z)] == [4, 5, 6];
         Self {
             min: vec_offsets(s, &p, &p.min),
             max: vec_offsets(s, &p, &p.max),
+            rows8,
         }
     }
 
@@ -103,6 +115,17 @@ impl<S: Simd<E = Real>> AabbIdx<S> {
             return AabbLanes::gather(g);
         }
         let mut out = AabbLanes::<W>::PADDING;
+        if self.rows8 {
+            // SAFETY: `g` holds `W = S::LANES` boxes of 8 `Real`s each, whose elements 0-2
+            // and 4-6 are the corners (checked in `new`).
+            if let Some(c) = unsafe { s.transpose8(g.as_ptr().cast::<Real>(), 0x77) } {
+                for i in 0..3 {
+                    s.store(&mut out.min[i], 0, c[i]);
+                    s.store(&mut out.max[i], 0, c[4 + i]);
+                }
+                return out;
+            }
+        }
         let base = g.as_ptr().cast::<u8>();
         // SAFETY: `g` holds `W = S::LANES` initialized boxes and the offsets come from an
         // `Aabb`'s own field addresses.
@@ -118,6 +141,8 @@ impl<S: Simd<E = Real>> AabbIdx<S> {
 struct SphereIdx<S: Simd> {
     center: [S::I; 3],
     radius: S::I,
+    /// The sphere is 8 `Real`s with the centre at elements 0-2 and the radius at 4 (`f32`).
+    rows8: bool,
 }
 
 impl<S: Simd<E = Real>> SphereIdx<S> {
@@ -128,9 +153,18 @@ impl<S: Simd<E = Real>> SphereIdx<S> {
             radius: 0.0,
         };
         let stride = core::mem::size_of::<Sphere>();
+        let at = |f: &Real| byte_offset(&p, f) / core::mem::size_of::<Real>();
+        let rows8 = stride == 8 * core::mem::size_of::<Real>()
+            && [
+                at(&p.center.x),
+                at(&p.center.y),
+                at(&p.center.z),
+                at(&p.radius),
+            ] == [0, 1, 2, 4];
         Self {
             center: vec_offsets(s, &p, &p.center),
             radius: s.offsets(stride, byte_offset(&p, &p.radius)),
+            rows8,
         }
     }
 
@@ -140,6 +174,17 @@ impl<S: Simd<E = Real>> SphereIdx<S> {
             return SphereLanes::gather(g);
         }
         let mut out = SphereLanes::<W>::PADDING;
+        if self.rows8 {
+            // SAFETY: `g` holds `W = S::LANES` spheres of 8 `Real`s each, whose elements 0-2
+            // are the centre and 4 the radius (checked in `new`); padding is not read.
+            if let Some(c) = unsafe { s.transpose8(g.as_ptr().cast::<Real>(), 0x17) } {
+                for i in 0..3 {
+                    s.store(&mut out.center[i], 0, c[i]);
+                }
+                s.store(&mut out.radius, 0, c[4]);
+                return out;
+            }
+        }
         let base = g.as_ptr().cast::<u8>();
         // SAFETY: `g` holds `W = S::LANES` initialized spheres and the offsets come from a
         // `Sphere`'s own field addresses.

@@ -69,6 +69,20 @@ pub(super) trait Simd: Copy {
     /// For every lane `k`, `base + idx[k]` must point to an initialized, aligned `E` inside
     /// the allocation `base` points into.
     unsafe fn gather(self, base: *const u8, idx: Self::I) -> Self::V;
+
+    /// Transposes `LANES` consecutive rows of 8 `E`s at `base` (the `f32` layout of `Aabb`
+    /// and `Sphere`: two `Vec3A`, or a `Vec3A` and a scalar) into the 8 column vectors,
+    /// reading only the row elements set in `fields` (bit `j` = element `j`; the other
+    /// columns come back zero or unspecified). `None` when the token has no fast transpose
+    /// (the caller then gathers).
+    ///
+    /// # Safety
+    /// `base` must point to `LANES · 8` elements of one allocation, of which every element
+    /// at a `fields` position of its row is an initialized `E`.
+    unsafe fn transpose8(self, base: *const Self::E, fields: u8) -> Option<[Self::V; 8]> {
+        let _ = (base, fields);
+        None
+    }
 }
 
 /// `[k · stride + offset; N]` as `i32` (saturating, so no overflow panic is reachable; the
@@ -83,7 +97,7 @@ fn offset_table<const N: usize>(stride: usize, offset: usize) -> [i32; N] {
 
 /// Implements [`Simd`] for an AVX-512 token (`__m512`/`__m512d` with a `k` mask).
 macro_rules! avx512_impl {
-    ($tok:ident, $e:ty, $v:ty, $m:ty, $lanes:expr, $sfx:ident, $i:ty) => {
+    ($tok:ident, $e:ty, $v:ty, $m:ty, $lanes:expr, $sfx:ident, $i:ty $(, $extra:item)*) => {
         /// AVX-512 token. Needs avx512f, avx512vl, avx512bw, avx512dq (and avx2).
         #[derive(Clone, Copy)]
         pub(super) struct $tok(());
@@ -200,7 +214,7 @@ macro_rules! avx512_impl {
                 // token proves avx512f.
                 unsafe { paste_op!($sfx, gather, base, idx) }
             }
-
+            $($extra)*
         }
     };
 }
@@ -529,7 +543,80 @@ macro_rules! sf {
     };
 }
 
-avx512_impl!(Avx512Ps, f32, __m512, __mmask16, 16, ps512, __m512i);
+avx512_impl!(
+    Avx512Ps,
+    f32,
+    __m512,
+    __mmask16,
+    16,
+    ps512,
+    __m512i,
+    #[inline(always)]
+    unsafe fn transpose8(self, base: *const f32, fields: u8) -> Option<[__m512; 8]> {
+        // Stage 1: each pair of loaded vectors (4 rows) splits into the rows' low halves
+        // (elements 0-3) and high halves (4-7), row-major. Stage 2: two such 4×4 blocks
+        // (8 rows) give two fields × 8 rows. Stage 3: two of those (16 rows) give one field
+        // × 16 rows per output. 24 two-source permutes for all 8 columns.
+        let k = (fields as u16) | ((fields as u16) << 8);
+        let mut x = [self.splat(0.0); 8];
+        for (v, xv) in x.iter_mut().enumerate() {
+            // SAFETY: vector `v` is elements `16v .. 16v + 16` of the `16 · 8` at `base`;
+            // the mask keeps only `fields` positions, which the caller guarantees are
+            // initialized; the token proves avx512f.
+            *xv = unsafe { _mm512_maskz_loadu_ps(k, base.wrapping_add(16 * v)) };
+        }
+        let lo4: [i32; 16] = [0, 1, 2, 3, 8, 9, 10, 11, 16, 17, 18, 19, 24, 25, 26, 27];
+        let hi4: [i32; 16] = core::array::from_fn(|j| lo4[j] + 4);
+        let (lo4, hi4) = (idx16(lo4), idx16(hi4));
+        let mut halves = [[self.splat(0.0); 4]; 2];
+        for q in 0..4 {
+            halves[0][q] = sf!(_mm512_permutex2var_ps(x[2 * q], lo4, x[2 * q + 1]));
+            if fields & 0xF0 != 0 {
+                halves[1][q] = sf!(_mm512_permutex2var_ps(x[2 * q], hi4, x[2 * q + 1]));
+            }
+        }
+        let first8 = idx16(core::array::from_fn(|j| {
+            if j < 8 {
+                j as i32
+            } else {
+                j as i32 + 8
+            }
+        }));
+        let last8 = idx16(core::array::from_fn(|j| {
+            if j < 8 {
+                j as i32 + 8
+            } else {
+                j as i32 + 16
+            }
+        }));
+        let mut cols = [self.splat(0.0); 8];
+        for (h, src) in halves.iter().enumerate() {
+            for fa in [0usize, 2] {
+                if (fields >> (4 * h + fa)) & 0b11 == 0 {
+                    continue;
+                }
+                // Lane j < 8: row j, field fa; lane j ≥ 8: row j − 8, field fa + 1.
+                let pair = idx16(core::array::from_fn(|j| {
+                    let r = j % 8;
+                    let f = fa + j / 8;
+                    ((r / 4) * 16 + (r % 4) * 4 + f) as i32
+                }));
+                let c0 = sf!(_mm512_permutex2var_ps(src[0], pair, src[1]));
+                let c1 = sf!(_mm512_permutex2var_ps(src[2], pair, src[3]));
+                cols[4 * h + fa] = sf!(_mm512_permutex2var_ps(c0, first8, c1));
+                cols[4 * h + fa + 1] = sf!(_mm512_permutex2var_ps(c0, last8, c1));
+            }
+        }
+        Some(cols)
+    }
+);
+
+/// Sixteen `i32` as a permute index vector.
+#[inline(always)]
+fn idx16(t: [i32; 16]) -> __m512i {
+    // SAFETY: `t` is 16 i32, the size of `__m512i` (a plain integer vector).
+    unsafe { core::ptr::read_unaligned(t.as_ptr().cast::<__m512i>()) }
+}
 avx512_impl!(Avx512Pd, f64, __m512d, __mmask8, 8, pd512, __m256i);
 avx2_impl!(Avx2Ps, f32, __m256, 8, ps256, __m256i);
 avx2_impl!(Avx2Pd, f64, __m256d, 4, pd256, __m128i);
