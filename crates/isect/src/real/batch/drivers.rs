@@ -178,8 +178,8 @@ impl<S: Simd<E = Real>> SphereIdx<S> {
             // SAFETY: `g` holds `W = S::LANES` spheres of 8 `Real`s each, whose elements 0-2
             // are the centre and 4 the radius (checked in `new`); padding is not read.
             if let Some(c) = unsafe { s.transpose8(g.as_ptr().cast::<Real>(), 0x17) } {
-                for i in 0..3 {
-                    s.store(&mut out.center[i], 0, c[i]);
+                for (dst, &col) in out.center.iter_mut().zip(&c) {
+                    s.store(dst, 0, col);
                 }
                 s.store(&mut out.radius, 0, c[4]);
                 return out;
