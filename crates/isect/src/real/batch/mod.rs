@@ -192,21 +192,26 @@ fn check_len(what: &'static str, expected: usize, got: usize) -> Result<(), Batc
     }
 }
 
-/// Runs `$f` from the module of the resolved backend.
+/// Runs `$f` from the module of the backend that `$backend` resolves to; the `@ready` form
+/// takes a backend already known to be available (from [`best_backend`]).
 macro_rules! dispatch {
     ($backend:expr, $f:ident ( $($arg:expr),* $(,)? )) => {
-        match $backend.resolve() {
+        dispatch!(@ready $backend.resolve(), $f($($arg),*))
+    };
+    (@ready $ready:expr, $f:ident ( $($arg:expr),* $(,)? )) => {
+        match $ready {
             #[cfg(target_arch = "x86_64")]
             Backend::Avx512 => {
-                // SAFETY: `resolve` returns `Avx512` only when `is_x86_feature_detected!`
-                // reported avx512f, avx512vl, avx512bw and avx512dq on this CPU: exactly the
-                // features the `x86::avx512` functions enable.
+                // SAFETY: `resolve` and `best_backend` return `Avx512` only when
+                // `is_x86_feature_detected!` reported avx2, avx512f, avx512vl, avx512bw and
+                // avx512dq on this CPU: the features the `x86::avx512` functions enable.
                 unsafe { x86::avx512::$f($($arg),*) }
             }
             #[cfg(target_arch = "x86_64")]
             Backend::Avx2 => {
-                // SAFETY: `resolve` returns `Avx2` only when `is_x86_feature_detected!`
-                // reported avx2 on this CPU: the feature the `x86::avx2` functions enable.
+                // SAFETY: `resolve` and `best_backend` return `Avx2` only when
+                // `is_x86_feature_detected!` reported avx2 on this CPU: the feature the
+                // `x86::avx2` functions enable.
                 unsafe { x86::avx2::$f($($arg),*) }
             }
             _ => fallback::$f($($arg),*),
@@ -225,7 +230,7 @@ macro_rules! dispatch {
 /// without overflow; `t ≤ t_exact` within `5γ₃·|t_exact|`. Bit-identical on every backend.
 #[inline]
 pub fn ray_aabb<const W: usize>(ray: &Ray, boxes: &AabbLanes<W>, t_out: &mut [Real; W]) -> u32 {
-    ray_aabb_with(best_backend(), ray, boxes, t_out)
+    dispatch!(@ready best_backend(), ray_aabb(ray, boxes, t_out))
 }
 
 /// [`ray_aabb`] on a chosen backend (an unavailable one runs `Scalar`).
@@ -256,7 +261,7 @@ pub fn ray_triangle<const W: usize>(
     tris: &TriangleLanes<W>,
     hits: &mut TriangleHitLanes<W>,
 ) -> u32 {
-    ray_triangle_with(best_backend(), ray, tris, hits)
+    dispatch!(@ready best_backend(), ray_triangle(ray, tris, hits))
 }
 
 /// [`ray_triangle`] on a chosen backend (an unavailable one runs `Scalar`).
@@ -282,7 +287,7 @@ pub fn ray_triangle_with<const W: usize>(
 /// `|d − r²| ≤ γ₆·max(d, r²)`). Bit-identical on every backend.
 #[inline]
 pub fn sphere_aabb<const W: usize>(s: &Sphere, boxes: &AabbLanes<W>) -> u32 {
-    sphere_aabb_with(best_backend(), s, boxes)
+    dispatch!(@ready best_backend(), sphere_aabb(s, boxes))
 }
 
 /// [`sphere_aabb`] on a chosen backend (an unavailable one runs `Scalar`).
@@ -300,7 +305,7 @@ pub fn sphere_aabb_with<const W: usize>(backend: Backend, s: &Sphere, boxes: &Aa
 /// (RTR4 §22.13.2). Bound as [`scalar::sphere_aabb`]; bit-identical on every backend.
 #[inline]
 pub fn sphere_aabb_pairs<const W: usize>(spheres: &SphereLanes<W>, boxes: &AabbLanes<W>) -> u32 {
-    sphere_aabb_pairs_with(best_backend(), spheres, boxes)
+    dispatch!(@ready best_backend(), sphere_aabb_pairs(spheres, boxes))
 }
 
 /// [`sphere_aabb_pairs`] on a chosen backend (an unavailable one runs `Scalar`).
@@ -324,7 +329,7 @@ pub fn sphere_aabb_pairs_with<const W: usize>(
 /// Exact decision (comparisons only). Bit-identical on every backend.
 #[inline]
 pub fn aabb_aabb<const W: usize>(a: &Aabb, boxes: &AabbLanes<W>) -> u32 {
-    aabb_aabb_with(best_backend(), a, boxes)
+    dispatch!(@ready best_backend(), aabb_aabb(a, boxes))
 }
 
 /// [`aabb_aabb`] on a chosen backend (an unavailable one runs `Scalar`).
@@ -342,7 +347,7 @@ pub fn aabb_aabb_with<const W: usize>(backend: Backend, a: &Aabb, boxes: &AabbLa
 /// (RTR4 §22.13.3). Exact decision; bit-identical on every backend.
 #[inline]
 pub fn aabb_aabb_pairs<const W: usize>(a: &AabbLanes<W>, b: &AabbLanes<W>) -> u32 {
-    aabb_aabb_pairs_with(best_backend(), a, b)
+    dispatch!(@ready best_backend(), aabb_aabb_pairs(a, b))
 }
 
 /// [`aabb_aabb_pairs`] on a chosen backend (an unavailable one runs `Scalar`).
