@@ -25,11 +25,12 @@
 //!
 //! # Backends
 //! [`Backend::Scalar`] runs the plain formula lane by lane and always works;
-//! [`Backend::Avx2`] and [`Backend::Avx512`] run the same lane loops compiled with those
-//! target features. [`best_backend`] detects the CPU once; every kernel has a `*_with`
-//! form that takes a backend (an unavailable one falls back to `Scalar`, never undefined
-//! behaviour) and a plain form that uses [`best_backend`]. On targets other than x86-64
-//! only `Scalar` is available.
+//! [`Backend::Avx2`] and [`Backend::Avx512`] run the same operations with `std::arch`
+//! intrinsics (one vector instruction per scalar operation, in the same order) inside
+//! `#[target_feature]` functions. [`best_backend`] detects the CPU once; every kernel has a
+//! `*_with` form that takes a backend (an unavailable one falls back to `Scalar`, never
+//! undefined behaviour) and a plain form that uses [`best_backend`]. On targets other than
+//! x86-64 only `Scalar` is available. The AVX-512 code needs Rust 1.89 or later.
 //!
 //! # Widths
 //! Any `W` from 1 to 32 works on every backend. One register is `W = 8` (`f32`, AVX2),
@@ -39,8 +40,11 @@
 //! # Slice drivers
 //! [`ray_aabb_many`], [`ray_triangle_many`], [`sphere_aabb_many`], [`sphere_aabb_pairs_many`],
 //! [`aabb_aabb_many`], [`aabb_aabb_pairs_many`] take ordinary (array-of-structures) slices,
-//! gather groups into lanes internally and write one answer per element; they return
-//! [`BatchError::LengthMismatch`] (and write nothing) when the slices' lengths differ.
+//! gather groups into lanes internally (hardware gathers; an in-register transpose for the
+//! `f32` box and sphere layouts on AVX-512) and write one answer per element, bit-identical
+//! to the [`scalar`] formula; they return [`BatchError::LengthMismatch`] (and write
+//! nothing) when the slices' lengths differ. Outputs of missed elements are `t = +∞`,
+//! `u = v = 0`.
 
 use super::geom::{Aabb, Ray, Sphere, Triangle};
 use super::Real;
