@@ -110,8 +110,10 @@ pub(super) fn ray_aabb_raw(ray: &Ray, min: [Real; 3], max: [Real; 3]) -> (bool, 
 /// the origin is inside).
 ///
 /// Degenerate input: a flat box is a closed rectangle and is hit by a ray lying in its
-/// plane; NaN in a box field or the ray → miss (see the module's NaN rule); an overflow to
-/// ±∞ in `(min − o)·inv` on huge coordinates may make an `∞ − ∞` and so a miss.
+/// plane; an axis counts as parallel exactly when `ray.parallel[i]` says so (`1/d_i` not
+/// finite, so a subnormal `d_i` is treated as zero); NaN in a box field or the ray → miss
+/// (see the module's NaN rule); an overflow to ±∞ in `(min − o)·inv` on huge coordinates
+/// may make an `∞ − ∞` and so a miss.
 ///
 /// Bound: conservative. On finite input without overflow it never misses a box the exact
 /// ray meets within `[t_min, t_max]`; it may report a hit on a box missed by less than the
@@ -205,9 +207,10 @@ pub(super) fn sphere_aabb_raw(c: [Real; 3], r: Real, min: [Real; 3], max: [Real;
 /// `e_i = max(min_i − c_i, 0) + max(c_i − max_i, 0)`, `d = (e_0² + e_1²) + e_2²`; overlap iff
 /// `d ≤ r·r` (closed: touching overlaps).
 ///
-/// Degenerate input: radius 0 is a point, a flat box a rectangle (both closed); NaN in
-/// any field → false; an infinite box side is handled (a box from `−∞` to `+∞` on an axis
-/// contains every centre coordinate there).
+/// Degenerate input: radius 0 is a point, a flat box a rectangle (both closed); a negative
+/// radius (only possible through the public fields) acts as its absolute value, since only
+/// `r·r` is used; NaN in any field → false; an infinite box side is handled (a box from `−∞`
+/// to `+∞` on an axis contains every centre coordinate there).
 ///
 /// Bound: exact whenever the differences and squares are exact (e.g. grid coordinates).
 /// Otherwise `d` carries a relative error of at most `γ₅` and `r·r` one of `u`, so the
