@@ -1,2 +1,41 @@
-//! `isect`: the command line (to be written).
-fn main() {}
+//! `isect`: the command line. Subcommands translate arguments and call the library; they hold
+//! no algorithm.
+
+mod demo;
+
+use std::process::ExitCode;
+
+const USAGE: &str = "\
+isect — geometric intersection tests of RTR4 chapter 22
+
+USAGE:
+    isect demo [--n N] [--seed S]   run every query family on a generated scene and print a
+                                    table of answers, agreement with the exact method, ns/test
+    isect help                      this text
+";
+
+fn main() -> ExitCode {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    match run(&args) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(msg) => {
+            eprintln!("isect: {msg}");
+            ExitCode::from(2)
+        }
+    }
+}
+
+fn run(args: &[String]) -> Result<(), String> {
+    match args.first().map(String::as_str) {
+        None | Some("demo") => {
+            let opts = demo::Options::parse(args.get(1..).unwrap_or(&[]))?;
+            demo::run(&opts);
+            Ok(())
+        }
+        Some("help" | "--help" | "-h") => {
+            print!("{USAGE}");
+            Ok(())
+        }
+        Some(other) => Err(format!("unknown command `{other}`\n\n{USAGE}")),
+    }
+}

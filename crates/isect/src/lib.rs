@@ -1,7 +1,7 @@
 //! # isect — the intersection tests of RTR4 chapter 22
 //!
 //! Every pairwise test of the chapter, each method by the name the book gives it, in `f32` and
-//! `f64` as concrete twins built from one source: [`f32`] and [`f64`] hold the same modules
+//! `f64` as concrete twins built from one source: [`crate::f32`] and [`crate::f64`] hold the same modules
 //! (`geom`, `query`, `batch`) compiled once per precision. There is no generic scalar in the
 //! public API, so a caller (or the Python package) picks a precision by path.
 //!
