@@ -29,26 +29,6 @@ macro_rules! pyfns {
     };
 }
 
-/// `ray_triangle`.
-pub mod ray_triangle {
-    pyfns!(ray_triangle:
-        ray_triangle_moller_trumbore(origins, dirs, tris, t_min, t_max),
-        ray_triangle_moller_trumbore_culling(origins, dirs, tris, t_min, t_max),
-        ray_triangle_with_normal(origins, dirs, tris, t_min, t_max),
-        ray_triangle_watertight(origins, dirs, tris, t_min, t_max),
-    );
-}
-
-/// `ray_polygon`.
-pub mod ray_polygon {
-    pyfns!(ray_polygon:
-        ray_polygon_crossings(origins, dirs, vertices, plane_normal, plane_d, t_min, t_max),
-        ray_polygon_winding_number(origins, dirs, vertices, plane_normal, plane_d, t_min, t_max),
-        ray_polygon_point_in_polygon_crossings(points, vertices),
-        ray_polygon_winding_number_2d(points, vertices),
-    );
-}
-
 /// `plane_box`.
 pub mod plane_box {
     pyfns!(plane_box:
@@ -58,6 +38,14 @@ pub mod plane_box {
         plane_box_plane_obb_exact(normals, d, centers, axes, halves),
         plane_box_plane_sphere(normals, d, centers, radii),
         plane_box_plane_sphere_exact(normals, d, centers, radii),
+    );
+}
+
+/// `triangle_box`.
+pub mod triangle_box {
+    pyfns!(triangle_box:
+        triangle_box_sat(tris, box_min, box_max),
+        triangle_box_sat_exact(tris, box_min, box_max),
     );
 }
 
@@ -156,9 +144,8 @@ pub mod sat {
 
 /// Registers every family.
 pub fn register_all(m: &Bound<'_, PyModule>) -> PyResult<()> {
-    ray_triangle::register(m)?;
-    ray_polygon::register(m)?;
     plane_box::register(m)?;
+    triangle_box::register(m)?;
     triangle_triangle::register(m)?;
     sphere_sphere::register(m)?;
     sphere_box::register(m)?;

@@ -189,6 +189,8 @@ TABLE: List[Tuple[str, str, str]] = [
     ("plane_box_plane_obb_exact", f"{PLANE} {OBB}", "class"),
     ("plane_box_plane_sphere", f"{PLANE} {SPH}", "class"),
     ("plane_box_plane_sphere_exact", f"{PLANE} {SPH}", "class"),
+    ("triangle_box_sat", f"tris:tri.t {BOX}", "bool"),
+    ("triangle_box_sat_exact", f"tris:tri.t {BOX}", "bool"),
     ("triangle_triangle_guigue_devillers", "a:tri.t b:tri2.t", "bool"),
     ("triangle_triangle_moller", "a:tri.t b:tri2.t", "bool"),
     ("triangle_triangle_intersection", "a:tri.t b:tri2.t", "tt"),

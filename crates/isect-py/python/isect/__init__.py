@@ -89,18 +89,6 @@ from ._plane_box import (
     plane_box_plane_sphere_exact,
 )
 from ._prep import prep
-from ._ray_polygon import (
-    ray_polygon_crossings,
-    ray_polygon_point_in_polygon_crossings,
-    ray_polygon_winding_number,
-    ray_polygon_winding_number_2d,
-)
-from ._ray_triangle import (
-    ray_triangle_moller_trumbore,
-    ray_triangle_moller_trumbore_culling,
-    ray_triangle_watertight,
-    ray_triangle_with_normal,
-)
 from ._sat import Aabbs, ConvexPolyhedron, Frusta, Obbs, Triangles, sat_overlap, sat_overlap_exact
 from ._sphere_box import (
     sphere_box_arvo,
@@ -111,6 +99,7 @@ from ._sphere_box import (
     sphere_box_sphere_obb_exact,
 )
 from ._sphere_sphere import sphere_sphere_overlap, sphere_sphere_overlap_exact
+from ._triangle_box import triangle_box_sat, triangle_box_sat_exact
 from ._triangle_triangle import (
     triangle_triangle_guigue_devillers,
     triangle_triangle_intersection,
@@ -122,11 +111,10 @@ from . import (  # noqa: E402  (the submodules mirroring the Rust paths)
     kdop_kdop,
     obb_obb,
     plane_box,
-    ray_polygon,
-    ray_triangle,
     sat,
     sphere_box,
     sphere_sphere,
+    triangle_box,
     triangle_triangle,
 )
 
@@ -148,16 +136,6 @@ __all__ = [
     "INSIDE",
     "INTERSECTING",
     "triangle_is_degenerate",
-    # ray_triangle
-    "ray_triangle_moller_trumbore",
-    "ray_triangle_moller_trumbore_culling",
-    "ray_triangle_with_normal",
-    "ray_triangle_watertight",
-    # ray_polygon
-    "ray_polygon_crossings",
-    "ray_polygon_winding_number",
-    "ray_polygon_point_in_polygon_crossings",
-    "ray_polygon_winding_number_2d",
     # plane_box
     "plane_box_plane_aabb",
     "plane_box_plane_aabb_exact",
@@ -165,6 +143,9 @@ __all__ = [
     "plane_box_plane_obb_exact",
     "plane_box_plane_sphere",
     "plane_box_plane_sphere_exact",
+    # triangle_box
+    "triangle_box_sat",
+    "triangle_box_sat_exact",
     # triangle_triangle
     "triangle_triangle_guigue_devillers",
     "triangle_triangle_moller",
@@ -207,3 +188,36 @@ __all__ = [
     "sat_overlap",
     "sat_overlap_exact",
 ]
+
+# Families whose Rust queries are still on their way to the library's main branch are bound
+# when the native module has them.
+if hasattr(_isect, "ray_triangle_watertight"):
+    from . import ray_triangle
+    from ._ray_triangle import (
+        ray_triangle_moller_trumbore,
+        ray_triangle_moller_trumbore_culling,
+        ray_triangle_watertight,
+        ray_triangle_with_normal,
+    )
+
+    __all__ += [
+        "ray_triangle_moller_trumbore",
+        "ray_triangle_moller_trumbore_culling",
+        "ray_triangle_with_normal",
+        "ray_triangle_watertight",
+    ]
+if hasattr(_isect, "ray_polygon_crossings"):
+    from . import ray_polygon
+    from ._ray_polygon import (
+        ray_polygon_crossings,
+        ray_polygon_point_in_polygon_crossings,
+        ray_polygon_winding_number,
+        ray_polygon_winding_number_2d,
+    )
+
+    __all__ += [
+        "ray_polygon_crossings",
+        "ray_polygon_winding_number",
+        "ray_polygon_point_in_polygon_crossings",
+        "ray_polygon_winding_number_2d",
+    ]
