@@ -1,0 +1,347 @@
+"""Correctness against the exact rational references of refs.py on grid inputs (coordinates
+k/4, where touching, grazing and coplanar cases are frequent), in both precisions.
+
+Exact functions must agree with the reference on every row. Fast functions must agree on grid
+inputs where their documentation says their arithmetic is exact there, and otherwise may only
+err in their documented direction."""
+
+from __future__ import annotations
+
+from fractions import Fraction as Q
+
+import numpy as np
+import pytest
+
+import isect
+import refs
+from cases import STEP, gen_group, grid, kdop_normals, nonzero_rows, ortho, ortho_boxes, signed_perms
+
+DTYPES = [np.float64, np.float32]
+N = 400
+
+
+def rng_for(name: str) -> np.random.Generator:
+    return np.random.default_rng(abs(hash(name)) % 2**32)
+
+
+def cast(dtype, *xs):
+    return [np.asarray(x, dtype) for x in xs]
+
+
+def touching_fraction(ref_bool, *conds):
+    return float(np.mean(ref_bool))
+
+
+# --- plane / box -------------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize("dtype", DTYPES)
+def test_plane_box_against_reference(dtype):
+    rng = rng_for("plane_box")
+    n, d = nonzero_rows(rng, N), grid(rng, N)
+    b = gen_group("box", rng, N, 7)
+    o = gen_group("obb", rng, N, 7)
+    s = gen_group("sphere", rng, N, 7)
+    ref_aabb = [refs.classify_points(n[i], d[i], refs.box_corners(b["lo"][i], b["hi"][i])) for i in range(N)]
+    ref_obb = [refs.classify_points(n[i], d[i], refs.obb_corners(o["c"][i], o["ax"][i], o["h"][i])) for i in range(N)]
+    ref_sph = [refs.plane_sphere(n[i], d[i], s["c"][i], s["r"][i]) for i in range(N)]
+    nn, dd = cast(dtype, n, d)
+    for f in (isect.plane_box_plane_aabb, isect.plane_box_plane_aabb_exact):
+        assert f(nn, dd, *cast(dtype, b["lo"], b["hi"])).tolist() == ref_aabb, f.__name__
+    for f in (isect.plane_box_plane_obb, isect.plane_box_plane_obb_exact):
+        assert f(nn, dd, *cast(dtype, o["c"], o["ax"], o["h"])).tolist() == ref_obb, f.__name__
+    for f in (isect.plane_box_plane_sphere, isect.plane_box_plane_sphere_exact):
+        assert f(nn, dd, *cast(dtype, s["c"], s["r"])).tolist() == ref_sph, f.__name__
+    assert refs.INTERSECTING in ref_aabb and refs.OUTSIDE in ref_aabb and refs.INSIDE in ref_aabb
+
+
+# --- sphere / sphere, sphere / box, box / box --------------------------------------------------
+
+
+@pytest.mark.parametrize("dtype", DTYPES)
+def test_sphere_sphere_against_reference(dtype):
+    rng = rng_for("sphere_sphere")
+    a, b = gen_group("sphere", rng, N, 7), gen_group("sphere", rng, N, 7)
+    # exactly touching pairs, along an axis and along a (3, 4, 0) diagonal
+    for i in range(0, N, 4):
+        b["c"][i] = a["c"][i] + [a["r"][i] + b["r"][i], 0, 0]
+    for i in range(2, N, 8):
+        a["r"][i], b["r"][i] = 0.5, 0.75
+        b["c"][i] = a["c"][i] + [0.75, 1.0, 0]
+    ref = [refs.sphere_sphere(a["c"][i], a["r"][i], b["c"][i], b["r"][i]) for i in range(N)]
+    args = cast(dtype, a["c"], a["r"], b["c"], b["r"])
+    assert isect.sphere_sphere_overlap(*args).tolist() == ref
+    assert isect.sphere_sphere_overlap_exact(*args).tolist() == ref
+    # touching pairs are present
+    dist2 = ((a["c"] - b["c"]) ** 2).sum(1)
+    assert np.any(dist2 == (a["r"] + b["r"]) ** 2)
+
+
+@pytest.mark.parametrize("dtype", DTYPES)
+def test_sphere_box_against_reference(dtype):
+    rng = rng_for("sphere_box")
+    s, b, o = gen_group("sphere", rng, N, 7), gen_group("box", rng, N, 7), gen_group("obb", rng, N, 7)
+    # exactly touching: on a face, and off an edge along a (3, 4) diagonal (r = 5/4)
+    for i in range(0, N, 4):
+        s["c"][i] = b["lo"][i] - [s["r"][i], 0, 0]
+    for i in range(2, N, 8):
+        s["r"][i] = 1.25
+        s["c"][i] = b["lo"][i] - [0.75, 1.0, 0]
+    touching = [refs.sq_dist_point_box(refs.qv(s["c"][i]), refs.qv(b["lo"][i]), refs.qv(b["hi"][i])) == refs.q(s["r"][i]) ** 2
+                for i in range(N)]
+    assert sum(touching) >= N // 4
+    ref = [refs.sphere_aabb(s["c"][i], s["r"][i], b["lo"][i], b["hi"][i]) for i in range(N)]
+    args = cast(dtype, s["c"], s["r"], b["lo"], b["hi"])
+    for f in (isect.sphere_box_arvo, isect.sphere_box_quick_reject, isect.sphere_box_branchless,
+              isect.sphere_box_sphere_aabb_exact):
+        assert f(*args).tolist() == ref, f.__name__
+    # one sphere against many boxes (the one-against-many batch driver)
+    ref1 = [refs.sphere_aabb(s["c"][0], s["r"][0], b["lo"][i], b["hi"][i]) for i in range(N)]
+    assert isect.sphere_box_arvo(args[0][0], args[1][0], args[2], args[3]).tolist() == ref1
+    refo = [refs.sphere_obb_frame(s["c"][i], s["r"][i], o["c"][i], o["ax"][i], o["h"][i]) for i in range(N)]
+    oargs = cast(dtype, s["c"], s["r"], o["c"], o["ax"], o["h"])
+    assert isect.sphere_box_sphere_obb(*oargs).tolist() == refo
+    assert isect.sphere_box_sphere_obb_exact(*oargs).tolist() == refo
+
+
+@pytest.mark.parametrize("dtype", DTYPES)
+def test_aabb_aabb_against_reference(dtype):
+    rng = rng_for("aabb_aabb")
+    a, b = gen_group("box", rng, N, 7), gen_group("box", rng, N, 7)
+    ref = [refs.aabb_aabb(a["lo"][i], a["hi"][i], b["lo"][i], b["hi"][i]) for i in range(N)]
+    args = cast(dtype, a["lo"], a["hi"], b["lo"], b["hi"])
+    assert isect.aabb_aabb_overlap(*args).tolist() == ref
+    ref1 = [refs.aabb_aabb(a["lo"][3], a["hi"][3], b["lo"][i], b["hi"][i]) for i in range(N)]
+    assert isect.aabb_aabb_overlap(args[0][3], args[1][3], args[2], args[3]).tolist() == ref1
+    ref2 = [refs.aabb_aabb(a["lo"][i], a["hi"][i], b["lo"][5], b["hi"][5]) for i in range(N)]
+    assert isect.aabb_aabb_overlap(args[0], args[1], args[2][5], args[3][5]).tolist() == ref2
+    ca, ha = (a["lo"] + a["hi"]) / 2, (a["hi"] - a["lo"]) / 2
+    cb, hb = (b["lo"] + b["hi"]) / 2, (b["hi"] - b["lo"]) / 2
+    assert isect.aabb_aabb_overlap_center_half(*cast(dtype, ca, ha, cb, hb)).tolist() == ref
+
+
+@pytest.mark.parametrize("slabs", [3, 7, 9, 13])
+@pytest.mark.parametrize("dtype", DTYPES)
+def test_kdop_kdop_against_reference(dtype, slabs):
+    rng = rng_for(f"kdop{slabs}")
+    a, b = gen_group("kdop", rng, N, slabs), gen_group("kdop", rng, N, slabs)
+    off = grid(rng, (N, 3), -4, 4)
+    normals = kdop_normals(slabs)
+    ref = [refs.kdop_slabs(a["lo"][i], a["hi"][i], b["lo"][i], b["hi"][i]) for i in range(N)]
+    args = cast(dtype, a["lo"], a["hi"], b["lo"], b["hi"])
+    assert isect.kdop_kdop_overlap(*args).tolist() == ref
+    reft = [
+        refs.kdop_slabs(a["lo"][i], a["hi"][i], b["lo"][i], b["hi"][i],
+                        [refs.dot(refs.qv(nk), refs.qv(off[i])) for nk in normals])
+        for i in range(N)
+    ]
+    (o,) = cast(dtype, off)
+    assert isect.kdop_kdop_overlap_translated(*args, o).tolist() == reft
+    assert isect.kdop_kdop_overlap_translated_exact(*args, o).tolist() == reft
+    assert any(reft) and not all(reft)
+
+
+# --- SAT references: OBB/OBB, triangle/box, triangle/triangle ------------------------------------
+
+
+@pytest.mark.parametrize("dtype", DTYPES)
+def test_obb_obb_against_reference(dtype):
+    rng = rng_for("obb_obb")
+    a, b = gen_group("obb", rng, N, 7), gen_group("obb", rng, N, 7)
+    a["h"] += STEP  # positive volume: the 15 axes are the complete set
+    b["h"] += STEP
+    ref = [refs.sat(refs.convex_obb(a["c"][i], a["ax"][i], a["h"][i]), refs.convex_obb(b["c"][i], b["ax"][i], b["h"][i]))
+           for i in range(N)]
+    args = cast(dtype, a["c"], a["ax"], a["h"], b["c"], b["ax"], b["h"])
+    assert isect.obb_obb_sat(*args).tolist() == ref
+    assert isect.obb_obb_sat_exact(*args).tolist() == ref
+
+
+def nondegenerate_tris(rng, n, lo=-8, hi=8):
+    t = grid(rng, (n, 3, 3), lo, hi)
+    for i in range(n):
+        while refs.tri_degenerate(t[i]):
+            t[i] = grid(rng, (3, 3), lo, hi)
+    return t
+
+
+@pytest.mark.parametrize("dtype", DTYPES)
+def test_triangle_box_against_reference(dtype):
+    rng = rng_for("triangle_box")
+    t = nondegenerate_tris(rng, N, -6, 6)
+    b = gen_group("box", rng, N, 7)
+    b["hi"] = b["lo"] + grid(rng, (N, 3), 1, 6)
+    ref = [refs.sat(refs.convex_tri(t[i]), refs.convex_box(b["lo"][i], b["hi"][i])) for i in range(N)]
+    args = cast(dtype, t, b["lo"], b["hi"])
+    assert isect.triangle_box_sat(*args).tolist() == ref
+    assert isect.triangle_box_sat_exact(*args).tolist() == ref
+    assert any(ref) and not all(ref)
+
+
+@pytest.mark.parametrize("dtype", DTYPES)
+def test_triangle_triangle_against_reference(dtype):
+    rng = rng_for("triangle_triangle")
+    a = nondegenerate_tris(rng, N, -4, 4)
+    b = nondegenerate_tris(rng, N, -4, 4)
+    # coplanar pairs: flatten a third of them onto z = 0
+    a[: N // 3, :, 2] = 0
+    b[: N // 3, :, 2] = 0
+    for i in range(N // 3):
+        while refs.tri_degenerate(a[i]):
+            a[i, :, :2] = grid(rng, (3, 2), -4, 4)
+        while refs.tri_degenerate(b[i]):
+            b[i, :, :2] = grid(rng, (3, 2), -4, 4)
+    ref = [refs.sat(refs.convex_tri(a[i]), refs.convex_tri(b[i])) for i in range(N)]
+    A, B = cast(dtype, a, b)
+    assert isect.triangle_triangle_guigue_devillers(A, B).tolist() == ref
+    assert isect.triangle_triangle_moller(A, B).tolist() == ref
+    kind, pts, count = isect.triangle_triangle_intersection(A, B)
+    assert ((kind != isect.triangle_triangle.NONE) == np.array(ref)).all()
+    want = {isect.triangle_triangle.NONE: (0, 0), isect.triangle_triangle.POINT: (1, 1),
+            isect.triangle_triangle.SEGMENT: (2, 2), isect.triangle_triangle.POLYGON: (1, 6)}
+    for i in range(N):
+        lo, hi = want[int(kind[i])]
+        assert lo <= count[i] <= hi
+        assert np.isfinite(pts[i, : count[i]]).all() and np.isnan(pts[i, count[i]:]).all()
+        for p in pts[i, : count[i]]:
+            assert near_triangle(p, a[i]) and near_triangle(p, b[i]), (i, p)
+    assert any(ref) and not all(ref)
+
+
+def near_triangle(p, tri, tol=1e-4) -> bool:
+    """p is within tol of the triangle (float64 barycentrics)."""
+    v0, v1, v2 = np.asarray(tri, float)
+    e1, e2 = v1 - v0, v2 - v0
+    n = np.cross(e1, e2)
+    w = p - v0
+    if abs(np.dot(w, n)) > tol * np.linalg.norm(n) * (1 + np.abs(p).max()):
+        return False
+    m = np.array([[e1 @ e1, e1 @ e2], [e1 @ e2, e2 @ e2]])
+    u, v = np.linalg.solve(m, [w @ e1, w @ e2])
+    return u >= -tol and v >= -tol and u + v <= 1 + tol
+
+
+# --- frustum -------------------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize("depth", ["zero_to_one", "neg_one_to_one"])
+@pytest.mark.parametrize("dtype", DTYPES)
+def test_frustum_box_against_reference(dtype, depth):
+    """Orthographic frusta of grid boxes with power-of-two extents: their planes are exact, so
+    the frustum is the box and every classification has a plain reference."""
+    rng = rng_for("frustum" + depth)
+    flo, fhi = ortho_boxes(rng, N)
+    m = np.stack([ortho(a, b, depth) for a, b in zip(flo, fhi)])
+    s, b, o = gen_group("sphere", rng, N, 7), gen_group("box", rng, N, 7), gen_group("obb", rng, N, 7)
+    pts = grid(rng, (N, 3))
+    F = [(refs.qv(flo[i]), refs.qv(fhi[i])) for i in range(N)]
+    ref_b = [refs.frustum_box_aabb(*F[i], b["lo"][i], b["hi"][i]) for i in range(N)]
+    olo = [np.min(np.array([[float(x) for x in c] for c in refs.obb_corners(o["c"][i], o["ax"][i], o["h"][i])]), 0)
+           for i in range(N)]
+    ohi = [np.max(np.array([[float(x) for x in c] for c in refs.obb_corners(o["c"][i], o["ax"][i], o["h"][i])]), 0)
+           for i in range(N)]
+    ref_o = [refs.frustum_box_aabb(*F[i], olo[i], ohi[i]) for i in range(N)]
+    ref_s = [refs.frustum_box_sphere(*F[i], s["c"][i], s["r"][i]) for i in range(N)]
+    ref_p = [refs.frustum_box_point(*F[i], pts[i]) for i in range(N)]
+    (M,) = cast(dtype, m)
+    kw = {"depth": depth}
+    bb = cast(dtype, b["lo"], b["hi"])
+    oo = cast(dtype, o["c"], o["ax"], o["h"])
+    ss = cast(dtype, s["c"], s["r"])
+    assert isect.frustum_frustum_aabb_exact(M, *bb, **kw).tolist() == ref_b
+    assert isect.frustum_frustum_aabb(M, *bb, **kw).tolist() == ref_b  # box frustum: plane by plane is exact
+    assert isect.frustum_frustum_obb_exact(M, *oo, **kw).tolist() == ref_o
+    assert isect.frustum_frustum_obb(M, *oo, **kw).tolist() == ref_o
+    assert isect.frustum_frustum_sphere_exact(M, *ss, **kw).tolist() == ref_s
+    fast = isect.frustum_frustum_sphere(M, *ss, **kw)
+    # plane by plane: may say Intersecting for a sphere outside near an edge or a corner, else exact
+    ref_s = np.array(ref_s)
+    ok = (fast == ref_s) | ((fast == isect.INTERSECTING) & (ref_s == isect.OUTSIDE))
+    assert ok.all()
+    assert isect.frustum_frustum_point(M, *cast(dtype, pts), **kw).tolist() == ref_p
+    # planes and corners of the box frustum
+    normals, dd, corners = isect.frustum_from_view_projection(M, **kw)
+    for i in range(5):
+        want_n = np.array([[-1, 0, 0], [1, 0, 0], [0, -1, 0], [0, 1, 0], [0, 0, -1], [0, 0, 1]], float)
+        assert np.array_equal(normals[i], want_n)
+        want_d = np.array([flo[i, 0], -fhi[i, 0], flo[i, 1], -fhi[i, 1], flo[i, 2], -fhi[i, 2]])
+        assert np.array_equal(dd[i], want_d)
+        for k in range(8):
+            want_c = [fhi[i, 0] if k & 1 else flo[i, 0], fhi[i, 1] if k & 2 else flo[i, 1], fhi[i, 2] if k & 4 else flo[i, 2]]
+            assert np.allclose(corners[i, k], want_c, atol=1e-5)
+
+
+def perspective(fovy, aspect, near, far, depth="zero_to_one"):
+    """A right-handed perspective matrix (camera looks down -z), math convention."""
+    f = 1.0 / np.tan(fovy / 2)
+    m = np.zeros((4, 4))
+    m[0, 0], m[1, 1] = f / aspect, f
+    if depth == "zero_to_one":
+        m[2, 2], m[2, 3] = far / (near - far), near * far / (near - far)
+    else:
+        m[2, 2], m[2, 3] = (far + near) / (near - far), 2 * far * near / (near - far)
+    m[3, 2] = -1.0
+    return m
+
+
+def look_at(eye, target, up):
+    eye, target, up = map(np.asarray, (eye, target, up))
+    f = target - eye
+    f = f / np.linalg.norm(f)
+    s = np.cross(f, up)
+    s = s / np.linalg.norm(s)
+    u = np.cross(s, f)
+    m = np.eye(4)
+    m[0, :3], m[1, :3], m[2, :3] = s, u, -f
+    m[:3, 3] = -m[:3, :3] @ eye
+    return m
+
+
+@pytest.mark.parametrize("depth", ["zero_to_one", "neg_one_to_one"])
+def test_frustum_matrix_convention(depth):
+    """A row-major NumPy matrix means M @ (x, y, z, 1): points are inside exactly when their
+    clip coordinates are, and a rectangle selects the matching sub-frustum."""
+    rng = np.random.default_rng(2)
+    vp = perspective(1.1, 1.5, 0.5, 20.0, depth) @ look_at([1, 2, 3], [0, 0, -5], [0, 1, 0])
+    p = rng.uniform(-15, 15, (4000, 3))
+    h = np.c_[p, np.ones(len(p))] @ vp.T
+    x, y, z, w = h.T
+    zlo = 0 * w if depth == "zero_to_one" else -w
+    margin = 1e-6 * np.abs(w)
+    inside = (np.abs(x) < w - margin) & (np.abs(y) < w - margin) & (z > zlo + margin) & (z < w - margin)
+    outside = (np.abs(x) > w + margin) | (np.abs(y) > w + margin) | (z < zlo - margin) | (z > w + margin)
+    got = isect.frustum_frustum_point(vp, p, depth=depth)
+    assert got[inside].all() and not got[outside].any() and inside.sum() > 100
+    # the transpose (column-major data read as rows) is a different frustum
+    assert not np.array_equal(isect.frustum_frustum_point(vp.T.copy(), p, depth=depth), got)
+    # sub-rectangle: x_ndc in [0, 0.5], y_ndc in [-0.5, 0.5]
+    sub = isect.frustum_frustum_point(vp, p, depth=depth, ndc_min=[0.0, -0.5], ndc_max=[0.5, 0.5])
+    xi, yi = x / np.where(w > 0, w, 1), y / np.where(w > 0, w, 1)
+    clear = inside & (xi > 1e-6) & (xi < 0.5 - 1e-6) & (np.abs(yi) < 0.5 - 1e-6)
+    far_off = inside & ((xi < -1e-6) | (xi > 0.5 + 1e-6) | (np.abs(yi) > 0.5 + 1e-6))
+    assert sub[clear].all() and not sub[far_off].any() and clear.sum() > 10
+    # fast classifications are conservative with respect to the exact ones
+    s_c = rng.uniform(-15, 15, (2000, 3))
+    s_r = rng.uniform(0, 2, 2000)
+    fast = isect.frustum_frustum_sphere(vp, s_c, s_r, depth=depth)
+    exact = isect.frustum_frustum_sphere_exact(vp, s_c, s_r, depth=depth)
+    assert ((fast == exact) | (fast == isect.INTERSECTING)).all()
+    lo = rng.uniform(-15, 15, (2000, 3))
+    hi = lo + rng.uniform(0, 3, (2000, 3))
+    fast = isect.frustum_frustum_aabb(vp, lo, hi, depth=depth)
+    exact = isect.frustum_frustum_aabb_exact(vp, lo, hi, depth=depth)
+    assert ((fast == exact) | (fast == isect.INTERSECTING)).all()
+    assert (exact == isect.INSIDE).any() and (exact == isect.OUTSIDE).any()
+
+
+def test_frustum_errors():
+    with pytest.raises(ValueError, match="view_proj"):
+        isect.frustum_frustum_point(np.zeros((4, 4)), [0, 0, 0])
+    with pytest.raises(ValueError, match="depth"):
+        isect.frustum_frustum_point(np.eye(4), [0, 0, 0], depth="reversed")
+    with pytest.raises(ValueError, match="ndc_min"):
+        isect.frustum_frustum_point(np.eye(4), [0, 0, 0], ndc_min=[0.5, 0], ndc_max=[0.0, 1])
+    with pytest.raises(ValueError, match="ndc_min and ndc_max"):
+        isect.frustum_frustum_point(np.eye(4), [0, 0, 0], ndc_min=[0.5, 0])
+    with pytest.raises(ValueError, match="ndc_max"):
+        isect.frustum_frustum_point(np.eye(4), [0, 0, 0], ndc_min=[0, 0], ndc_max=[np.nan, 1])
