@@ -142,7 +142,7 @@ macro_rules! twin {
             }
 
             proptest! {
-                #![proptest_config(ProptestConfig::with_cases(3000))]
+                #![proptest_config(ProptestConfig::with_cases(6000))]
 
                 #[test]
                 fn exact_agrees_with_reference(c in case()) {
