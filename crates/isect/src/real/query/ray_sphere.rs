@@ -442,7 +442,11 @@ fn stable_exit<T: Fp>(qd: &Quad<T>, q: T, t0: T) -> T {
 
 /// The first hit of the ray on the closed ball by the algebraic solution (RTR4 §22.6.1): solve
 /// `a t² + 2βt + γ = 0` with the numerically stable form `q = −(β + sign(β)√Δ)`, roots `q/a`
-/// and `γ/q`, and clip `[t₀, t₁]` to `[t_min, t_max]`.
+/// and `γ/q`, and clip `[t₀, t₁]` to `[t_min, t_max]`. (`β` is half the usual linear
+/// coefficient `b`, so this is the textbook `q = −(b + sign(b)√(b² − 4ac))/2`; only the smaller
+/// root is divided out.) The discriminant is tested first, as the algebraic solution does; the
+/// clip comparisons `t₁ ≥ t_min` and `t₀ ≤ t_max` are decided through their polynomial
+/// equivalents (module docs) so that they are exact too.
 ///
 /// `t = max(t₀, t_min)`: a ray starting inside or on the sphere hits at `t_min`; a tangent ray
 /// hits; the direction need not be normalized. Zero direction: hit at `t_min` iff the origin
