@@ -685,3 +685,59 @@ macro_rules! twin_tests {
 
 twin_tests!(f32_twin, f32);
 twin_tests!(f64_twin, f64);
+
+/// Counts how often the generators reach the hard cases, and how often the float methods
+/// disagree with the exact answer (printed with `--nocapture`); asserts the grids really hit
+/// edges and vertices.
+#[test]
+fn coverage_report() {
+    use isect::f32::geom::{Ray, Triangle};
+    use isect::f32::query::ray_triangle::*;
+    use isect::f32::Vec3;
+    use proptest::strategy::ValueTree;
+    use proptest::test_runner::TestRunner;
+    let v3 = |a: [f64; 3]| Vec3::new(a[0] as f32, a[1] as f32, a[2] as f32);
+    let mut runner = TestRunner::deterministic();
+    for (name, strat) in [
+        ("grid", grid_case(false).boxed()),
+        ("coarse", grid_case(true).boxed()),
+        ("random", random_case().boxed()),
+    ] {
+        let (mut hits, mut boundary, mut mt_wrong, mut wn_wrong) = (0, 0, 0, 0);
+        let n = 4000;
+        for _ in 0..n {
+            let c = strat.new_tree(&mut runner).unwrap().current();
+            let ray = Ray::with_interval(
+                v3(c.o),
+                v3(c.d),
+                c.lo.map_or(f32::NEG_INFINITY, |x| x as f32),
+                c.hi.map_or(f32::INFINITY, |x| x as f32),
+            )
+            .unwrap();
+            let tri = Triangle::new(v3(c.tri[0]), v3(c.tri[1]), v3(c.tri[2])).unwrap();
+            let exact = rt::ray_triangle(c.o, c.d, c.tri, c.lo, c.hi);
+            if let Some((t, u, v)) = &exact {
+                hits += 1;
+                let w = qi(1) - u - v;
+                let at_end = c.lo.is_some_and(|l| *t == q(l)) || c.hi.is_some_and(|h| *t == q(h));
+                if sgn(u) == 0 || sgn(v) == 0 || sgn(&w) == 0 || at_end {
+                    boundary += 1;
+                }
+            }
+            if moller_trumbore(&ray, &tri).is_some() != exact.is_some() {
+                mt_wrong += 1;
+            }
+            if with_normal(&ray, &PrecomputedTriangle::new(&tri)).is_some() != exact.is_some() {
+                wn_wrong += 1;
+            }
+        }
+        println!(
+            "{name}: {n} cases, {hits} hits, {boundary} on an edge/vertex/interval end, \
+             MT wrong {mt_wrong}, with_normal wrong {wn_wrong}"
+        );
+        if name != "random" {
+            assert!(boundary * 20 >= n, "{name}: too few boundary cases");
+            assert_eq!(mt_wrong + wn_wrong, 0);
+        }
+    }
+}

@@ -99,6 +99,7 @@ pub fn q2(p: [f64; 2]) -> [Q; 2] {
 }
 
 /// The exact ray/polygon hit parameter, if any.
+#[allow(clippy::too_many_arguments)]
 pub fn ray_polygon(
     o: [f64; 3],
     d: [f64; 3],
