@@ -29,8 +29,7 @@ fn run(args: &[String]) -> Result<(), String> {
     match args.first().map(String::as_str) {
         None | Some("demo") => {
             let opts = demo::Options::parse(args.get(1..).unwrap_or(&[]))?;
-            demo::run(&opts);
-            Ok(())
+            demo::run(&opts)
         }
         Some("help" | "--help" | "-h") => {
             print!("{USAGE}");
