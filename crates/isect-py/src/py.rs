@@ -29,6 +29,53 @@ macro_rules! pyfns {
     };
 }
 
+/// `ray_sphere`.
+pub mod ray_sphere {
+    pyfns!(ray_sphere:
+        ray_sphere_algebraic(origins, dirs, centers, radii, t_min, t_max),
+        ray_sphere_algebraic_interval(origins, dirs, centers, radii, t_min, t_max),
+        ray_sphere_geometric(origins, dirs, centers, radii, t_min, t_max),
+        ray_sphere_intersects_exact(origins, dirs, centers, radii, t_min, t_max),
+    );
+}
+
+/// `ray_box`.
+pub mod ray_box {
+    pyfns!(ray_box:
+        ray_box_slabs(origins, dirs, box_min, box_max, t_min, t_max),
+        ray_box_slabs_interval(origins, dirs, box_min, box_max, t_min, t_max),
+        ray_box_slabs_exact(origins, dirs, box_min, box_max, t_min, t_max),
+        ray_box_slope(origins, dirs, box_min, box_max, t_min, t_max),
+        ray_box_slope_hit(origins, dirs, box_min, box_max, t_min, t_max),
+        ray_box_slabs_obb(origins, dirs, centers, axes, halves, t_min, t_max),
+        ray_box_slabs_obb_interval(origins, dirs, centers, axes, halves, t_min, t_max),
+        ray_box_kdop(origins, dirs, kdop_min, kdop_max, t_min, t_max),
+        ray_box_kdop_interval(origins, dirs, kdop_min, kdop_max, t_min, t_max),
+        ray_box_convex_polyhedron(origins, dirs, normals, d, t_min, t_max),
+        ray_box_convex_polyhedron_interval(origins, dirs, normals, d, t_min, t_max),
+    );
+}
+
+/// `ray_triangle`.
+pub mod ray_triangle {
+    pyfns!(ray_triangle:
+        ray_triangle_moller_trumbore(origins, dirs, tris, t_min, t_max),
+        ray_triangle_moller_trumbore_culling(origins, dirs, tris, t_min, t_max),
+        ray_triangle_with_normal(origins, dirs, tris, t_min, t_max),
+        ray_triangle_watertight(origins, dirs, tris, t_min, t_max),
+    );
+}
+
+/// `ray_polygon`.
+pub mod ray_polygon {
+    pyfns!(ray_polygon:
+        ray_polygon_crossings(origins, dirs, vertices, plane_normal, plane_d, t_min, t_max),
+        ray_polygon_winding_number(origins, dirs, vertices, plane_normal, plane_d, t_min, t_max),
+        ray_polygon_point_in_polygon_crossings(points, vertices),
+        ray_polygon_winding_number_2d(points, vertices),
+    );
+}
+
 /// `plane_box`.
 pub mod plane_box {
     pyfns!(plane_box:
@@ -144,6 +191,10 @@ pub mod sat {
 
 /// Registers every family.
 pub fn register_all(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    ray_sphere::register(m)?;
+    ray_box::register(m)?;
+    ray_triangle::register(m)?;
+    ray_polygon::register(m)?;
     plane_box::register(m)?;
     triangle_box::register(m)?;
     triangle_triangle::register(m)?;

@@ -62,6 +62,9 @@ def ortho_boxes(rng, n):
     return lo, lo + w
 
 
+# The octahedron |x| + |y| + |z| <= 3/2 as half-spaces n.x + d <= 0.
+OCTA_N = np.array([[sx, sy, sz] for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)], float)
+OCTA_D = np.full(8, -1.5)
 POLY3 = np.array([[-1, -1, 0.25], [1, -1, 0.25], [1, 0, 0.25], [0, 0, 0.25], [0, 1, 0.25], [-1, 1, 0.25]])
 POLY2 = np.array([[-1, -1], [1, -1], [1, 0], [0, 0], [0, 1], [-1, 1]], float)
 
@@ -100,10 +103,12 @@ def gen_group(kind: str, rng, n: int, slabs: int) -> Dict[str, np.ndarray]:
         return {"v": POLY3.copy()}
     if kind == "outline":
         return {"v": POLY2.copy()}
+    if kind == "polyhedron":
+        return {"n": OCTA_N.copy(), "d": OCTA_D.copy()}
     raise KeyError(kind)
 
 
-FIXED = {"polygon", "outline"}  # one shape for every row: not broadcast, not sliced
+FIXED = {"polygon", "outline", "polyhedron"}  # one shape for every row: not broadcast, not sliced
 
 
 @dataclass
@@ -121,7 +126,7 @@ class Arg:
 class Spec:
     name: str
     args: List[Arg]
-    out: str  # hit, tri, bool, class, int, tt, frustum
+    out: str  # hit, interval, tri, bool, class, int, tt, frustum
     fn: Callable = None  # type: ignore[assignment]
 
     def __post_init__(self):
@@ -173,8 +178,26 @@ BOX = "box_min:box.lo box_max:box.hi"
 OBB = "centers:obb.c axes:obb.ax halves:obb.h"
 PLANE = "normals:plane.n d:plane.d"
 
+KDOP = "kdop_min:kdop.lo kdop_max:kdop.hi"
+POLYH = "normals:polyhedron.n d:polyhedron.d"
+
 TABLE: List[Tuple[str, str, str]] = [
     ("triangle_is_degenerate", "tris:tri.t", "bool"),
+    ("ray_sphere_algebraic", f"{RAY_PRE} {SPH} {RAY_POST}", "hit"),
+    ("ray_sphere_algebraic_interval", f"{RAY_PRE} {SPH} {RAY_POST}", "interval"),
+    ("ray_sphere_geometric", f"{RAY_PRE} {SPH} {RAY_POST}", "hit"),
+    ("ray_sphere_intersects_exact", f"{RAY_PRE} {SPH} {RAY_POST}", "bool"),
+    ("ray_box_slabs", f"{RAY_PRE} {BOX} {RAY_POST}", "hit"),
+    ("ray_box_slabs_interval", f"{RAY_PRE} {BOX} {RAY_POST}", "interval"),
+    ("ray_box_slabs_exact", f"{RAY_PRE} {BOX} {RAY_POST}", "bool"),
+    ("ray_box_slope", f"{RAY_PRE} {BOX} {RAY_POST}", "bool"),
+    ("ray_box_slope_hit", f"{RAY_PRE} {BOX} {RAY_POST}", "hit"),
+    ("ray_box_slabs_obb", f"{RAY_PRE} {OBB} {RAY_POST}", "hit"),
+    ("ray_box_slabs_obb_interval", f"{RAY_PRE} {OBB} {RAY_POST}", "interval"),
+    ("ray_box_kdop", f"{RAY_PRE} {KDOP} {RAY_POST}", "hit"),
+    ("ray_box_kdop_interval", f"{RAY_PRE} {KDOP} {RAY_POST}", "interval"),
+    ("ray_box_convex_polyhedron", f"{RAY_PRE} {POLYH} {RAY_POST}", "hit"),
+    ("ray_box_convex_polyhedron_interval", f"{RAY_PRE} {POLYH} {RAY_POST}", "interval"),
     ("ray_triangle_moller_trumbore", f"{RAY_PRE} tris:tri.t {RAY_POST}", "tri"),
     ("ray_triangle_moller_trumbore_culling", f"{RAY_PRE} tris:tri.t {RAY_POST}", "tri"),
     ("ray_triangle_with_normal", f"{RAY_PRE} tris:tri.t {RAY_POST}", "tri"),
@@ -282,7 +305,7 @@ def mutations(spec: Spec, a: Arg, vals: Dict[str, np.ndarray]):
             yield label, with_(y), name
     if x.ndim >= 1 and x.shape[0] > 2:
         y = x.copy()
-        if (a.kind, a.role) in (("ray", "d"), ("plane", "n")):
+        if (a.kind, a.role) in (("ray", "d"), ("plane", "n"), ("polyhedron", "n")):
             y[2] = 0.0
             yield "zero", with_(y), name + ".*zero"
         if (a.kind, a.role) in (("sphere", "r"),):
@@ -307,7 +330,8 @@ def mutations(spec: Spec, a: Arg, vals: Dict[str, np.ndarray]):
             t1[2] = 1.0
             y[2] = 2.0
             yield "t_min > t_max", with_(y, **{t1n: t1}), "t_min > t_max"
-    if a.kind == "kdop" and a.role == "lo" and a.name.startswith("a_"):
+    first_kdop = next((b for b in spec.args if b.kind == "kdop"), None)
+    if first_kdop is a:
         hi = next(b.name for b in spec.args if b.group == a.group and b.role == "hi")
         yield "width", with_(x[:, :4], **{hi: np.asarray(vals[hi])[:, :4]}), name + ".*slabs"
     if a.kind == "polygon":

@@ -34,6 +34,7 @@ def eq_all(xs, ys):
 def check_out(spec: Spec, out, n: int, dtype):
     kinds = {
         "hit": [np.bool_, dtype],
+        "interval": [np.bool_, dtype, dtype],
         "tri": [np.bool_, dtype, dtype, dtype],
         "bool": [np.bool_],
         "class": [np.int8],
@@ -48,7 +49,7 @@ def check_out(spec: Spec, out, n: int, dtype):
         assert a.shape[0] == n
     if spec.out == "class":
         assert set(np.unique(out[0])) <= {isect.OUTSIDE, isect.INSIDE, isect.INTERSECTING}
-    if spec.out in ("hit", "tri"):
+    if spec.out in ("hit", "tri", "interval"):
         hit = out[0]
         for f in out[1:]:
             assert np.isnan(f[~hit]).all() and not np.isnan(f[hit]).any()
@@ -75,7 +76,7 @@ def test_dtypes_and_sizes(spec: Spec):
             eq(a, b)
     # Mixed: one float32 array among float64 ones runs float64.
     mixed = [np.asarray(vals[a.name], np.float32 if i == 0 else np.float64) for i, a in enumerate(spec.args)]
-    rm = tuple(spec.fn(*mixed)) if spec.out in ("hit", "tri", "tt", "frustum") else (spec.fn(*mixed),)
+    rm = tuple(spec.fn(*mixed)) if spec.out in ("hit", "interval", "tri", "tt", "frustum") else (spec.fn(*mixed),)
     eq_all(rm, r64)
     # Plain lists are read as float64.
     eq_all(spec.call({k: np.asarray(v).tolist() for k, v in vals.items()}), r64)

@@ -97,8 +97,8 @@ def test_batch_path_reports_the_first_bad_row():
     with pytest.raises(ValueError, match="b_min > b_max at row 17000"):
         isect.aabb_aabb_overlap(lo2, hi2, lo, hi)
     lo = lo.copy()
-    lo[40000, 1] = np.inf
-    with pytest.raises(ValueError, match="a_min: row 40000 is not finite"):
+    lo[33000, 1] = np.inf
+    with pytest.raises(ValueError, match="a_min: row 33000 is not finite"):
         isect.aabb_aabb_overlap(lo, hi2 + 10, lo2, hi2)
 
 

@@ -89,6 +89,37 @@ from ._plane_box import (
     plane_box_plane_sphere_exact,
 )
 from ._prep import prep
+from ._ray_box import (
+    ray_box_convex_polyhedron,
+    ray_box_convex_polyhedron_interval,
+    ray_box_kdop,
+    ray_box_kdop_interval,
+    ray_box_slabs,
+    ray_box_slabs_exact,
+    ray_box_slabs_interval,
+    ray_box_slabs_obb,
+    ray_box_slabs_obb_interval,
+    ray_box_slope,
+    ray_box_slope_hit,
+)
+from ._ray_polygon import (
+    ray_polygon_crossings,
+    ray_polygon_point_in_polygon_crossings,
+    ray_polygon_winding_number,
+    ray_polygon_winding_number_2d,
+)
+from ._ray_sphere import (
+    ray_sphere_algebraic,
+    ray_sphere_algebraic_interval,
+    ray_sphere_geometric,
+    ray_sphere_intersects_exact,
+)
+from ._ray_triangle import (
+    ray_triangle_moller_trumbore,
+    ray_triangle_moller_trumbore_culling,
+    ray_triangle_watertight,
+    ray_triangle_with_normal,
+)
 from ._sat import Aabbs, ConvexPolyhedron, Frusta, Obbs, Triangles, sat_overlap, sat_overlap_exact
 from ._sphere_box import (
     sphere_box_arvo,
@@ -111,6 +142,10 @@ from . import (  # noqa: E402  (the submodules mirroring the Rust paths)
     kdop_kdop,
     obb_obb,
     plane_box,
+    ray_box,
+    ray_polygon,
+    ray_sphere,
+    ray_triangle,
     sat,
     sphere_box,
     sphere_sphere,
@@ -136,6 +171,33 @@ __all__ = [
     "INSIDE",
     "INTERSECTING",
     "triangle_is_degenerate",
+    # ray_sphere
+    "ray_sphere_algebraic",
+    "ray_sphere_algebraic_interval",
+    "ray_sphere_geometric",
+    "ray_sphere_intersects_exact",
+    # ray_box
+    "ray_box_slabs",
+    "ray_box_slabs_interval",
+    "ray_box_slabs_exact",
+    "ray_box_slope",
+    "ray_box_slope_hit",
+    "ray_box_slabs_obb",
+    "ray_box_slabs_obb_interval",
+    "ray_box_kdop",
+    "ray_box_kdop_interval",
+    "ray_box_convex_polyhedron",
+    "ray_box_convex_polyhedron_interval",
+    # ray_triangle
+    "ray_triangle_moller_trumbore",
+    "ray_triangle_moller_trumbore_culling",
+    "ray_triangle_with_normal",
+    "ray_triangle_watertight",
+    # ray_polygon
+    "ray_polygon_crossings",
+    "ray_polygon_winding_number",
+    "ray_polygon_point_in_polygon_crossings",
+    "ray_polygon_winding_number_2d",
     # plane_box
     "plane_box_plane_aabb",
     "plane_box_plane_aabb_exact",
@@ -189,35 +251,3 @@ __all__ = [
     "sat_overlap_exact",
 ]
 
-# Families whose Rust queries are still on their way to the library's main branch are bound
-# when the native module has them.
-if hasattr(_isect, "ray_triangle_watertight"):
-    from . import ray_triangle
-    from ._ray_triangle import (
-        ray_triangle_moller_trumbore,
-        ray_triangle_moller_trumbore_culling,
-        ray_triangle_watertight,
-        ray_triangle_with_normal,
-    )
-
-    __all__ += [
-        "ray_triangle_moller_trumbore",
-        "ray_triangle_moller_trumbore_culling",
-        "ray_triangle_with_normal",
-        "ray_triangle_watertight",
-    ]
-if hasattr(_isect, "ray_polygon_crossings"):
-    from . import ray_polygon
-    from ._ray_polygon import (
-        ray_polygon_crossings,
-        ray_polygon_point_in_polygon_crossings,
-        ray_polygon_winding_number,
-        ray_polygon_winding_number_2d,
-    )
-
-    __all__ += [
-        "ray_polygon_crossings",
-        "ray_polygon_winding_number",
-        "ray_polygon_point_in_polygon_crossings",
-        "ray_polygon_winding_number_2d",
-    ]

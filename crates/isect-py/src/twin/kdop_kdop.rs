@@ -32,6 +32,7 @@ macro_rules! with_slabs {
         }
     };
 }
+pub(crate) use with_slabs;
 
 /// Pairs of k-DOPs, slab test.
 pub fn kdop_kdop_overlap<'py>(py: Python<'py>, a_min: &Any<'py>, a_max: &Any<'py>, b_min: &Any<'py>, b_max: &Any<'py>) -> Obj<'py> {

@@ -19,12 +19,15 @@ pub mod frustum;
 pub mod kdop_kdop;
 pub mod obb_obb;
 pub mod plane_box;
+pub mod ray_box;
+pub mod ray_polygon;
+pub mod ray_sphere;
+pub mod ray_triangle;
 pub mod sat;
 pub mod sphere_box;
 pub mod sphere_sphere;
 pub mod triangle_box;
 pub mod triangle_triangle;
-// ray_triangle.rs, ray_polygon.rs: bound when branch h2 (their queries) lands on main.
 
 /// What every binding returns: an array or a tuple of arrays.
 pub type Obj<'py> = PyResult<Bound<'py, PyAny>>;
