@@ -345,3 +345,184 @@ def test_frustum_errors():
         isect.frustum_frustum_point(np.eye(4), [0, 0, 0], ndc_min=[0.5, 0])
     with pytest.raises(ValueError, match="ndc_max"):
         isect.frustum_frustum_point(np.eye(4), [0, 0, 0], ndc_min=[0, 0], ndc_max=[np.nan, 1])
+
+
+# --- rays ----------------------------------------------------------------------------------------
+
+
+def rays(rng, n, aimed_at=None, spread=4):
+    """Grid rays; with ``aimed_at`` (n, 3) points, half the rays pass exactly through them (so
+    grazing, edge and vertex hits are frequent)."""
+    r = gen_group("ray", rng, n, 7)
+    if aimed_at is not None:
+        k = np.arange(n) % 2 == 0
+        r["d"][k] = aimed_at[k] - r["o"][k]
+        zero = ~r["d"].any(axis=1)
+        r["d"][zero] = [STEP, 0, 0]
+    return r
+
+
+def cmp_t(got_hit, got_t, ref, dtype, bound_rel, never_late=False):
+    """Hits equal the reference; t within a relative bound of the exact value (and, for the
+    certified methods, never after it)."""
+    assert got_hit.tolist() == [x is not None for x in ref]
+    for h, t, r in zip(got_hit, got_t, ref):
+        if h:
+            assert abs(Q(float(t)) - r) <= Q(bound_rel) * max(1, abs(r)), (t, float(r))
+            if never_late:
+                assert Q(float(t)) <= r, (t, float(r))
+
+
+@pytest.mark.parametrize("dtype", DTYPES)
+def test_ray_sphere_against_reference(dtype):
+    rng = rng_for("ray_sphere")
+    s = gen_group("sphere", rng, N, 7)
+    # half the rays aim at a point on the sphere's surface: tangent and touching hits
+    surf = s["c"] + np.c_[s["r"], np.zeros(N), np.zeros(N)]
+    r = rays(rng, N, surf)
+    ref = [refs.ray_sphere(r["o"][i], r["d"][i], r["t0"][i], r["t1"][i], s["c"][i], s["r"][i]) for i in range(N)]
+    args = cast(dtype, r["o"], r["d"], s["c"], s["r"], r["t0"], r["t1"])
+    assert isect.ray_sphere_intersects_exact(*args).tolist() == ref
+    eps = np.finfo(dtype).eps
+    for f in (isect.ray_sphere_algebraic, isect.ray_sphere_geometric):
+        hit, t = f(*args)
+        assert hit.tolist() == ref, f.__name__
+        # t: at the clamped exact entry (tangency costs ~sqrt(eps))
+        for i in np.flatnonzero(hit):
+            assert r["t0"][i] <= t[i] <= r["t1"][i]
+            p = r["o"][i] + t[i] * r["d"][i]
+            dist = np.linalg.norm(p - s["c"][i])
+            assert dist <= s["r"][i] + 1e3 * np.sqrt(eps) * (1 + np.abs(r["o"][i]).max() + np.abs(s["c"][i]).max())
+    hit, t0, t1 = isect.ray_sphere_algebraic_interval(*args)
+    assert hit.tolist() == ref
+    assert (t0[hit] <= t1[hit]).all()
+    assert np.array_equal(t0, isect.ray_sphere_algebraic(*args)[1], equal_nan=True)
+    assert any(ref) and not all(ref)
+
+
+@pytest.mark.parametrize("dtype", DTYPES)
+def test_ray_box_against_reference(dtype):
+    rng = rng_for("ray_box")
+    b = gen_group("box", rng, N, 7)
+    corner = np.where(rng.random((N, 3)) < 0.5, b["lo"], b["hi"])  # aim at corners: grazing
+    r = rays(rng, N, corner)
+    ref = [refs.ray_aabb(r["o"][i], r["d"][i], r["t0"][i], r["t1"][i], b["lo"][i], b["hi"][i]) for i in range(N)]
+    args = cast(dtype, r["o"], r["d"], b["lo"], b["hi"], r["t0"], r["t1"])
+    refb = [x is not None for x in ref]
+    assert isect.ray_box_slabs_exact(*args).tolist() == refb
+    eps = float(np.finfo(dtype).eps)
+    for f in (isect.ray_box_slabs, isect.ray_box_slope_hit):
+        hit, t = f(*args)
+        # the decision is exact on grid input (the widening is far below the grid step);
+        # t is within 11u |t| of the exact entry and never after it
+        cmp_t(hit, t, ref, dtype, 11 * eps, never_late=True)
+    assert isect.ray_box_slope(*args).tolist() == refb
+    hit, t0, t1 = isect.ray_box_slabs_interval(*args)
+    assert hit.tolist() == refb and (t0[hit] <= t1[hit]).all()
+    # one ray against every box: the batch driver
+    one = [refs.ray_aabb(r["o"][0], r["d"][0], 0.0, np.inf, b["lo"][i], b["hi"][i]) for i in range(N)]
+    hit, t = isect.ray_box_slabs(args[0][0], args[1][0], args[2], args[3])
+    cmp_t(hit, t, one, dtype, 11 * eps, never_late=True)
+    assert any(refb) and not all(refb)
+
+
+@pytest.mark.parametrize("dtype", DTYPES)
+def test_ray_obb_kdop_polyhedron_against_reference(dtype):
+    rng = rng_for("ray_obb")
+    eps = float(np.finfo(dtype).eps)
+    o = gen_group("obb", rng, N, 7)
+    r = rays(rng, N, o["c"] + (o["ax"] * o["h"][:, :, None]).sum(1))  # aim at a corner
+    ref = [refs.ray_obb_signed_perm(r["o"][i], r["d"][i], r["t0"][i], r["t1"][i], o["c"][i], o["ax"][i], o["h"][i])
+           for i in range(N)]
+    hit, t = isect.ray_box_slabs_obb(*cast(dtype, r["o"], r["d"], o["c"], o["ax"], o["h"], r["t0"], r["t1"]))
+    cmp_t(hit, t, ref, dtype, 500 * eps, never_late=True)
+    for slabs in (3, 7, 9, 13):
+        k = gen_group("kdop", rng, N, slabs)
+        nrm = kdop_normals(slabs)
+        r = rays(rng, N)
+        ref = [refs.ray_kdop(r["o"][i], r["d"][i], r["t0"][i], r["t1"][i], nrm, k["lo"][i], k["hi"][i])
+               for i in range(N)]
+        args = cast(dtype, r["o"], r["d"], k["lo"], k["hi"], r["t0"], r["t1"])
+        hit, t = isect.ray_box_kdop(*args)
+        cmp_t(hit, t, ref, dtype, 500 * eps, never_late=True)
+        hit2, a, b2 = isect.ray_box_kdop_interval(*args)
+        assert (hit2 == hit).all() and np.array_equal(a, t, equal_nan=True)
+        assert any(x is not None for x in ref)
+    from cases import OCTA_D, OCTA_N
+
+    r = rays(rng, N, np.tile([0.0, 0.0, 1.5], (N, 1)))  # aim at a vertex
+    ref = [refs.ray_polyhedron(r["o"][i], r["d"][i], r["t0"][i], r["t1"][i], OCTA_N, OCTA_D) for i in range(N)]
+    hit, t = isect.ray_box_convex_polyhedron(*cast(dtype, r["o"], r["d"], OCTA_N, OCTA_D, r["t0"], r["t1"]))
+    cmp_t(hit, t, ref, dtype, 500 * eps, never_late=True)
+    assert any(x is not None for x in ref)
+
+
+@pytest.mark.parametrize("dtype", DTYPES)
+def test_ray_triangle_against_reference(dtype):
+    rng = rng_for("ray_triangle")
+    tri = grid(rng, (N, 3, 3), -4, 4)
+    # aim at vertices and edge midpoints (exact on the grid), and lay some rays in the plane
+    w = rng.integers(0, 3, N)
+    target = np.where((np.arange(N) % 4 == 0)[:, None], tri[np.arange(N), w],
+                      (tri[np.arange(N), w] + tri[np.arange(N), (w + 1) % 3]) / 2)
+    r = rays(rng, N, target)
+    inplane = np.arange(N) % 7 == 3
+    r["o"][inplane] = tri[inplane, 0] * 2 - tri[inplane, 1]
+    r["d"][inplane] = tri[inplane, 1] - tri[inplane, 0]
+    r["d"][~r["d"].any(axis=1)] = [STEP, 0, 0]
+    ref = [refs.ray_triangle(r["o"][i], r["d"][i], r["t0"][i], r["t1"][i], tri[i]) for i in range(N)]
+    refc = [refs.ray_triangle(r["o"][i], r["d"][i], r["t0"][i], r["t1"][i], tri[i], culling=True) for i in range(N)]
+    args = cast(dtype, r["o"], r["d"], tri, r["t0"], r["t1"])
+    eps = float(np.finfo(dtype).eps)
+    for f, want in ((isect.ray_triangle_watertight, ref), (isect.ray_triangle_moller_trumbore, ref),
+                    (isect.ray_triangle_with_normal, ref), (isect.ray_triangle_moller_trumbore_culling, refc)):
+        hit, t, u, v = f(*args)
+        assert hit.tolist() == [x is not None for x in want], f.__name__
+        for i in np.flatnonzero(hit):
+            for got, exact in zip((t[i], u[i], v[i]), want[i]):
+                assert abs(got - float(exact)) <= 64 * eps * max(1.0, abs(float(exact))), (f.__name__, i)
+    # one ray against every triangle (the batch driver for Möller-Trumbore)
+    one = [refs.ray_triangle(r["o"][1], r["d"][1], 0.0, np.inf, tri[i]) for i in range(N)]
+    for f in (isect.ray_triangle_moller_trumbore, isect.ray_triangle_watertight):
+        hit = f(args[0][1], args[1][1], args[2])[0]
+        assert hit.tolist() == [x is not None for x in one]
+    assert sum(x is not None for x in ref) > N // 10
+
+
+def random_outline(rng, m):
+    while True:
+        v = grid(rng, (m, 2), -6, 6)
+        area2 = np.sum(v[:, 0] * np.roll(v[:, 1], -1) - np.roll(v[:, 0], -1) * v[:, 1])
+        if area2 != 0:
+            return v
+
+
+@pytest.mark.parametrize("dtype", DTYPES)
+def test_ray_polygon_against_reference(dtype):
+    rng = rng_for("ray_polygon")
+    for m, axis in ((3, 2), (5, 0), (6, 1), (8, 2)):
+        v2 = random_outline(rng, m)  # possibly self-intersecting
+        c = 0.25 * rng.integers(-4, 5)
+        keep = [k for k in range(3) if k != axis]
+        v3 = np.zeros((m, 3))
+        v3[:, keep[0]], v3[:, keep[1]], v3[:, axis] = v2[:, 0], v2[:, 1], c
+        target = np.zeros((N, 3))
+        target[:, axis] = c
+        target[:, keep] = np.where((np.arange(N) % 3 == 0)[:, None], v2[rng.integers(0, m, N)],
+                                   grid(rng, (N, 2), -6, 6))
+        r = rays(rng, N, target)
+        for f, rule in ((isect.ray_polygon_crossings, "evenodd"), (isect.ray_polygon_winding_number, "nonzero")):
+            ref = [refs.ray_axis_polygon(r["o"][i], r["d"][i], r["t0"][i], r["t1"][i], v3, axis, rule)
+                   for i in range(N)]
+            hit, t = f(*cast(dtype, r["o"], r["d"], v3, r["t0"], r["t1"]))
+            cmp_t(hit, t, ref, dtype, 16 * float(np.finfo(dtype).eps))
+        pts = np.where((np.arange(N) % 4 == 0)[:, None], v2[rng.integers(0, m, N)], grid(rng, (N, 2), -6, 6))
+        P, V = cast(dtype, pts, v2)
+        ref = [refs.point_in_polygon_2d(p, v2, "evenodd") for p in pts]
+        assert isect.ray_polygon_point_in_polygon_crossings(P, V).tolist() == ref
+        wn = isect.ray_polygon_winding_number_2d(P, V)
+        qv2 = [(refs.q(a), refs.q(b)) for a, b in v2]
+        for i, p in enumerate(pts):
+            qp = (refs.q(p[0]), refs.q(p[1]))
+            if not refs.on_boundary_2d(qp, qv2):
+                assert wn[i] == refs.winding_2d(qp, qv2)
