@@ -135,6 +135,17 @@ impl<T: Copy> Rows<'_, T> {
         }
     }
 
+    /// The contiguous values of rows `base .. base + len`, or `None` when this input
+    /// broadcasts (or the range is out of bounds).
+    #[inline(always)]
+    pub fn block(&self, base: usize, len: usize) -> Option<&[T]> {
+        if self.n == 1 {
+            None
+        } else {
+            self.data.get(base * self.width..(base + len) * self.width)
+        }
+    }
+
     /// The index of the stored row that row `i` reads (0 when broadcasting).
     #[inline(always)]
     pub fn source(&self, i: usize) -> usize {
@@ -177,15 +188,21 @@ impl<'py, T: Float> Input<'py, T> {
                 "a scalar or shape (N,)".to_string()
             } else {
                 let dims: Vec<String> = row_shape.iter().map(|d| d.to_string()).collect();
-                let one = if dims.len() == 1 { format!("({},)", dims[0]) } else { format!("({})", dims.join(", ")) };
+                let one = if dims.len() == 1 {
+                    format!("({},)", dims[0])
+                } else {
+                    format!("({})", dims.join(", "))
+                };
                 format!("shape (N, {}) or {one}", dims.join(", "))
             };
-            return Err(PyValueError::new_err(format!("{}: expected {want}, got shape {shape:?}", self.name)));
+            return Err(PyValueError::new_err(format!(
+                "{}: expected {want}, got shape {shape:?}",
+                self.name
+            )));
         };
-        let data = self
-            .arr
-            .as_slice()
-            .map_err(|_| PyValueError::new_err(format!("{}: array must be C-contiguous", self.name)))?;
+        let data = self.arr.as_slice().map_err(|_| {
+            PyValueError::new_err(format!("{}: array must be C-contiguous", self.name))
+        })?;
         Ok(Rows { data, n, width })
     }
 
@@ -200,7 +217,10 @@ impl<'py, T: Float> Input<'py, T> {
     pub fn not_nan_rows(&self, row_shape: &[usize]) -> PyResult<Rows<'_, T>> {
         let r = self.rows(row_shape)?;
         if let Some(i) = r.data.iter().position(|x| x.partial_cmp(x).is_none()) {
-            return Err(PyValueError::new_err(format!("{}: value at flat index {i} is NaN", self.name)));
+            return Err(PyValueError::new_err(format!(
+                "{}: value at flat index {i} is NaN",
+                self.name
+            )));
         }
         Ok(r)
     }
@@ -233,7 +253,10 @@ impl<'py, T: Float> Input<'py, T> {
 }
 
 /// The rows of an optional argument (`None` from Python leaves it out).
-pub fn opt_input<'py, T: Float>(x: &Bound<'py, PyAny>, name: &'static str) -> PyResult<Option<Input<'py, T>>> {
+pub fn opt_input<'py, T: Float>(
+    x: &Bound<'py, PyAny>,
+    name: &'static str,
+) -> PyResult<Option<Input<'py, T>>> {
     if x.is_none() {
         Ok(None)
     } else {
@@ -244,7 +267,9 @@ pub fn opt_input<'py, T: Float>(x: &Bound<'py, PyAny>, name: &'static str) -> Py
 /// Errors when some value of `data` is NaN or infinite, naming the first.
 pub fn check_finite<T: Float>(data: &[T], name: &str) -> PyResult<()> {
     // A branch-free fold per chunk vectorizes; the position is searched only on failure.
-    let ok = data.chunks(256).all(|c| c.iter().fold(true, |a, x| a & x.finite()));
+    let ok = data
+        .chunks(256)
+        .all(|c| c.iter().fold(true, |a, x| a & x.finite()));
     if ok {
         return Ok(());
     }
@@ -258,7 +283,12 @@ pub fn check_finite<T: Float>(data: &[T], name: &str) -> PyResult<()> {
 /// The common length of broadcast inputs: every length is 1 or N (NumPy's rule, so one row
 /// against zero rows gives zero rows).
 pub fn common_len(lens: &[(&str, usize)]) -> PyResult<usize> {
-    let n = lens.iter().map(|l| l.1).filter(|&l| l != 1).max().unwrap_or(1);
+    let n = lens
+        .iter()
+        .map(|l| l.1)
+        .filter(|&l| l != 1)
+        .max()
+        .unwrap_or(1);
     for (name, len) in lens {
         if *len != 1 && *len != n {
             let (other, _) = lens.iter().find(|l| l.1 == n).copied().unwrap_or(("?", n));
@@ -277,12 +307,14 @@ pub const CHUNK: usize = 1 << 14;
 /// thread count.
 pub fn fill<O: Send + Copy + Default>(n: usize, f: impl Fn(usize) -> O + Sync) -> Vec<O> {
     let mut out = vec![O::default(); n];
-    out.par_chunks_mut(CHUNK).enumerate().for_each(|(c, chunk)| {
-        let base = c * CHUNK;
-        for (k, o) in chunk.iter_mut().enumerate() {
-            *o = f(base + k);
-        }
-    });
+    out.par_chunks_mut(CHUNK)
+        .enumerate()
+        .for_each(|(c, chunk)| {
+            let base = c * CHUNK;
+            for (k, o) in chunk.iter_mut().enumerate() {
+                *o = f(base + k);
+            }
+        });
     out
 }
 
@@ -294,20 +326,26 @@ where
 {
     let mut a = vec![A::default(); n];
     let mut b = vec![B::default(); n];
-    a.par_chunks_mut(CHUNK).zip(b.par_chunks_mut(CHUNK)).enumerate().for_each(|(c, (ca, cb))| {
-        let base = c * CHUNK;
-        for (k, (oa, ob)) in ca.iter_mut().zip(cb.iter_mut()).enumerate() {
-            let (x, y) = f(base + k);
-            *oa = x;
-            *ob = y;
-        }
-    });
+    a.par_chunks_mut(CHUNK)
+        .zip(b.par_chunks_mut(CHUNK))
+        .enumerate()
+        .for_each(|(c, (ca, cb))| {
+            let base = c * CHUNK;
+            for (k, (oa, ob)) in ca.iter_mut().zip(cb.iter_mut()).enumerate() {
+                let (x, y) = f(base + k);
+                *oa = x;
+                *ob = y;
+            }
+        });
     (a, b)
 }
 
 /// Fills four outputs at once (ray/triangle: hit, t, u, v).
 #[allow(clippy::type_complexity)]
-pub fn fill4<A, B>(n: usize, f: impl Fn(usize) -> (A, B, B, B) + Sync) -> (Vec<A>, Vec<B>, Vec<B>, Vec<B>)
+pub fn fill4<A, B>(
+    n: usize,
+    f: impl Fn(usize) -> (A, B, B, B) + Sync,
+) -> (Vec<A>, Vec<B>, Vec<B>, Vec<B>)
 where
     A: Send + Copy + Default,
     B: Send + Copy + Default,
@@ -351,6 +389,25 @@ pub trait Decode: Sync {
     fn get(&self, i: usize) -> (Self::Out, bool);
     /// Why row `i` is invalid, naming the argument and the row; `None` when it is valid.
     fn diagnose(&self, i: usize) -> Option<String>;
+    /// Rows `base .. base + out.len()` into `out`; true when all are valid. The default reads
+    /// row by row; the hot shapes override it with a loop over the block's contiguous data
+    /// that the compiler vectorizes (validity of the whole block at once).
+    #[inline(always)]
+    fn get_block(&self, base: usize, out: &mut [Self::Out]) -> bool {
+        rowwise(self, base, out)
+    }
+}
+
+/// [`Decode::get_block`] row by row.
+#[inline(always)]
+pub fn rowwise<D: Decode + ?Sized>(d: &D, base: usize, out: &mut [D::Out]) -> bool {
+    let mut ok = true;
+    for (k, slot) in out.iter_mut().enumerate() {
+        let (x, v) = d.get(base + k);
+        *slot = x;
+        ok &= v;
+    }
+    ok
 }
 
 impl<D: Decode + ?Sized> Decode for &D {
@@ -364,6 +421,10 @@ impl<D: Decode + ?Sized> Decode for &D {
     }
     fn diagnose(&self, i: usize) -> Option<String> {
         (**self).diagnose(i)
+    }
+    #[inline(always)]
+    fn get_block(&self, base: usize, out: &mut [Self::Out]) -> bool {
+        (**self).get_block(base, out)
     }
 }
 
@@ -399,7 +460,10 @@ impl<A: Decode, B: Decode, C: Decode> Decode for (A, B, C) {
         ((a, b, c), oa & ob & oc)
     }
     fn diagnose(&self, i: usize) -> Option<String> {
-        self.0.diagnose(i).or_else(|| self.1.diagnose(i)).or_else(|| self.2.diagnose(i))
+        self.0
+            .diagnose(i)
+            .or_else(|| self.1.diagnose(i))
+            .or_else(|| self.2.diagnose(i))
     }
 }
 
@@ -475,13 +539,7 @@ impl<D: Decode, O, F: Fn(D::Out) -> O + Sync> Decode for Mapped<D, F> {
 /// Decodes rows `base .. base + buf.len()` into `buf`; true when all are valid.
 #[inline(always)]
 pub fn decode_block<D: Decode>(d: &D, base: usize, buf: &mut [D::Out]) -> bool {
-    let mut ok = true;
-    for (k, slot) in buf.iter_mut().enumerate() {
-        let (x, v) = d.get(base + k);
-        *slot = x;
-        ok &= v;
-    }
-    ok
+    d.get_block(base, buf)
 }
 
 /// The first invalid row in `base .. base + len`, after a block reported one.
@@ -568,7 +626,11 @@ where
     type Item = (A, B, C);
     type Chunk<'a> = (&'a mut [A], &'a mut [B], &'a mut [C]);
     fn alloc(n: usize) -> Self {
-        (vec![A::default(); n], vec![B::default(); n], vec![C::default(); n])
+        (
+            vec![A::default(); n],
+            vec![B::default(); n],
+            vec![C::default(); n],
+        )
     }
     fn par_chunks(&mut self, size: usize) -> impl IndexedParallelIterator<Item = Self::Chunk<'_>> {
         self.0
@@ -598,7 +660,12 @@ where
     type Item = (A, B, B, B);
     type Chunk<'a> = (&'a mut [A], &'a mut [B], &'a mut [B], &'a mut [B]);
     fn alloc(n: usize) -> Self {
-        (vec![A::default(); n], vec![B::default(); n], vec![B::default(); n], vec![B::default(); n])
+        (
+            vec![A::default(); n],
+            vec![B::default(); n],
+            vec![B::default(); n],
+            vec![B::default(); n],
+        )
     }
     fn par_chunks(&mut self, size: usize) -> impl IndexedParallelIterator<Item = Self::Chunk<'_>> {
         self.0
@@ -612,9 +679,12 @@ where
     }
     #[inline(always)]
     fn set(c: &mut Self::Chunk<'_>, k: usize, item: (A, B, B, B)) {
-        if let (Some(a), Some(b), Some(x), Some(y)) =
-            (c.0.get_mut(k), c.1.get_mut(k), c.2.get_mut(k), c.3.get_mut(k))
-        {
+        if let (Some(a), Some(b), Some(x), Some(y)) = (
+            c.0.get_mut(k),
+            c.1.get_mut(k),
+            c.2.get_mut(k),
+            c.3.get_mut(k),
+        ) {
             *a = item.0;
             *b = item.1;
             *x = item.2;
@@ -644,7 +714,11 @@ pub fn run_chunks<C: Columns>(
 
 /// `out[i] = f(d.get(i))` for every row, in parallel, checking every row as it is read.
 /// Errors with the message of the first invalid row.
-pub fn map<D: Decode, C: Columns>(n: usize, d: &D, f: impl Fn(D::Out) -> C::Item + Sync) -> Result<C, String> {
+pub fn map<D: Decode, C: Columns>(
+    n: usize,
+    d: &D,
+    f: impl Fn(D::Out) -> C::Item + Sync,
+) -> Result<C, String> {
     let r = run_chunks::<C>(n, |base, mut chunk| {
         let len = C::chunk_len(&chunk);
         let mut ok = true;
@@ -664,8 +738,9 @@ pub fn map<D: Decode, C: Columns>(n: usize, d: &D, f: impl Fn(D::Out) -> C::Item
 
 /// The message for invalid row `i` of `d`.
 pub fn bad_row<D: Decode>(d: &D, i: usize) -> String {
-    d.diagnose(i)
-        .unwrap_or_else(|| format!("row {i}: invalid input (internal check disagreed; please report)"))
+    d.diagnose(i).unwrap_or_else(|| {
+        format!("row {i}: invalid input (internal check disagreed; please report)")
+    })
 }
 
 /// Converts a driver's `Err(message)` into a Python `ValueError`.

@@ -7,6 +7,12 @@
 //! (`python/isect/__init__.py`) converts arguments and documents each function; this crate
 //! holds no algorithm: it translates arrays to the library's types and back.
 
+// The f32 and f64 bindings compile the same files under `src/twin/` on purpose (one body,
+// two precisions), as the library does with `src/real/`.
+#![allow(clippy::duplicate_mod)]
+// `!(a <= b)` is how these files say "not in order, NaN included".
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
+
 use numpy::{IntoPyArray, PyArray1};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
@@ -67,7 +73,10 @@ pub fn class_code(c: isect::Classification) -> i8 {
 
 /// `tris (N, 3, 3)` → `bool (N,)`: whether each triangle is exactly degenerate (collinear).
 #[pyfunction]
-fn triangle_is_degenerate<'py>(py: Python<'py>, tris: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyArray1<bool>>> {
+fn triangle_is_degenerate<'py>(
+    py: Python<'py>,
+    tris: &Bound<'py, PyAny>,
+) -> PyResult<Bound<'py, PyArray1<bool>>> {
     twin!(tris, |m, T| {
         let tris = input::<T>(tris, "tris")?;
         let t = tris.finite_rows(&[3, 3])?;
@@ -76,7 +85,12 @@ fn triangle_is_degenerate<'py>(py: Python<'py>, tris: &Bound<'py, PyAny>) -> PyR
             fill(n, |i| {
                 let r = t.row(i);
                 let v = |k: usize| m::Vec3::new(r[3 * k], r[3 * k + 1], r[3 * k + 2]);
-                m::geom::Triangle { v0: v(0), v1: v(1), v2: v(2) }.is_degenerate()
+                m::geom::Triangle {
+                    v0: v(0),
+                    v1: v(1),
+                    v2: v(2),
+                }
+                .is_degenerate()
             })
         });
         Ok(out.into_pyarray(py))

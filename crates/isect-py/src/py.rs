@@ -179,7 +179,9 @@ pub mod sat {
         exact: bool,
     ) -> PyResult<Bound<'py, PyAny>> {
         let first = crate::t64::sat::first_array(a_args)?;
-        crate::twin!(&first, |m, T, k| { k::sat::sat_overlap(py, a_kind, a_args, b_kind, b_args, exact) })
+        crate::twin!(&first, |m, T, k| {
+            k::sat::sat_overlap(py, a_kind, a_args, b_kind, b_args, exact)
+        })
     }
 
     /// Adds this family's functions to the module.

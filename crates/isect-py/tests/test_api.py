@@ -222,3 +222,22 @@ def test_submodules_mirror_rust_paths():
         ) if name.startswith(m + "_"))
         mod = importlib.import_module(f"isect.{fam}")
         assert getattr(mod, name[len(fam) + 1 :]) is f
+
+
+def test_native_stub_lists_every_native_function():
+    import ast
+    import pathlib
+
+    from isect import _isect
+
+    stub = pathlib.Path(isect.__file__).with_name("_isect.pyi").read_text()
+    tree = ast.parse(stub)
+    names = {n.name for n in tree.body if isinstance(n, ast.FunctionDef)}
+    native = {n for n in dir(_isect) if callable(getattr(_isect, n)) and not n.startswith("__")}
+    assert native == names
+    # each stub's parameter count matches the native function's
+    for n in tree.body:
+        if isinstance(n, ast.FunctionDef):
+            sig = getattr(_isect, n.name).__text_signature__
+            if sig:
+                assert sig.count(",") + 1 - sig.count("$") == len(n.args.args) or n.name.startswith("_"), n.name

@@ -13,13 +13,22 @@ type Any<'py> = Bound<'py, PyAny>;
 /// Min/max form. With batching on (the default) it runs the SIMD slice drivers
 /// `batch::aabb_aabb_pairs_many` / `batch::aabb_aabb_many` (comparisons only, the same
 /// answers as `query::aabb_aabb::overlap`).
-pub fn aabb_aabb_overlap<'py>(py: Python<'py>, a_min: &Any<'py>, a_max: &Any<'py>, b_min: &Any<'py>, b_max: &Any<'py>) -> Obj<'py> {
+pub fn aabb_aabb_overlap<'py>(
+    py: Python<'py>,
+    a_min: &Any<'py>,
+    a_max: &Any<'py>,
+    b_min: &Any<'py>,
+    b_max: &Any<'py>,
+) -> Obj<'py> {
     inputs!(a_min, a_max, b_min, b_max);
     let (a, b) = (Aabbs::new(&a_min, &a_max)?, Aabbs::new(&b_min, &b_max)?);
     if !crate::use_batch() {
         return col(py, &(a, b), |(a, b)| q::overlap(&a, &b));
     }
-    let z = Aabb { min: Vec3::ZERO, max: Vec3::ZERO };
+    let z = Aabb {
+        min: Vec3::ZERO,
+        max: Vec3::ZERO,
+    };
     batch_pairs(py, &a, &b, z, z, |a, a_one, b, b_one, out| {
         if a_one {
             batch::aabb_aabb_many(&a[0], b, out).is_ok()
@@ -45,5 +54,7 @@ pub fn aabb_aabb_overlap_center_half<'py>(
         (Points::new(&a_centers)?, Points::non_negative(&a_halves)?),
         (Points::new(&b_centers)?, Points::non_negative(&b_halves)?),
     );
-    col(py, &d, |((ca, ha), (cb, hb))| q::overlap_center_half(ca, ha, cb, hb))
+    col(py, &d, |((ca, ha), (cb, hb))| {
+        q::overlap_center_half(ca, ha, cb, hb)
+    })
 }

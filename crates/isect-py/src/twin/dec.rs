@@ -7,10 +7,12 @@
 //! Values are passed to the library exactly as given (no normalization, no reordering), so a
 //! query's exactness statement applies to the numbers the caller wrote.
 
-use super::m::geom::{Aabb, DepthRange, Frustum, Kdop, Obb, Plane, Ray, Sphere, Triangle, UNIT_TOLERANCE};
+use super::m::geom::{
+    Aabb, DepthRange, Frustum, Kdop, Obb, Plane, Ray, Sphere, Triangle, UNIT_TOLERANCE,
+};
 use super::m::{Mat4, Vec3};
 use super::T;
-use crate::arrays::{Decode, Input, Rows};
+use crate::arrays::{rowwise, Decode, Input, Rows};
 use pyo3::PyResult;
 
 /// A row of three values as a vector.
@@ -37,7 +39,10 @@ fn at(name: &str, r: &Rows<'_, T>, i: usize) -> String {
 }
 
 fn not_finite<const W: usize>(name: &str, r: &Rows<'_, T>, i: usize, a: &[T; W]) -> String {
-    format!("{} is not finite ({a:?}); NaN and infinity are not accepted", at(name, r, i))
+    format!(
+        "{} is not finite ({a:?}); NaN and infinity are not accepted",
+        at(name, r, i)
+    )
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -45,7 +50,7 @@ fn not_finite<const W: usize>(name: &str, r: &Rows<'_, T>, i: usize, a: &[T; W])
 /// Finite points (or vectors) of shape `(N, 3)`; with [`Points::non_negative`], every
 /// component also `≥ 0` (half-extents).
 pub struct Points<'a> {
-    r: Rows<'a, T>,
+    pub(crate) r: Rows<'a, T>,
     name: &'static str,
     non_negative: bool,
 }
@@ -53,12 +58,20 @@ pub struct Points<'a> {
 impl<'a> Points<'a> {
     /// The rows of `x` as points.
     pub fn new(x: &'a Input<'_, T>) -> PyResult<Self> {
-        Ok(Self { r: x.rows(&[3])?, name: x.name(), non_negative: false })
+        Ok(Self {
+            r: x.rows(&[3])?,
+            name: x.name(),
+            non_negative: false,
+        })
     }
 
     /// The rows of `x` as half-extents (finite, `≥ 0`).
     pub fn non_negative(x: &'a Input<'_, T>) -> PyResult<Self> {
-        Ok(Self { r: x.rows(&[3])?, name: x.name(), non_negative: true })
+        Ok(Self {
+            r: x.rows(&[3])?,
+            name: x.name(),
+            non_negative: true,
+        })
     }
 
     #[inline(always)]
@@ -84,7 +97,10 @@ impl Decode for Points<'_> {
         } else if !fin3(&a) {
             Some(not_finite(self.name, &self.r, i, &a))
         } else {
-            Some(format!("{} is negative ({a:?}); half-extents must be >= 0", at(self.name, &self.r, i)))
+            Some(format!(
+                "{} is negative ({a:?}); half-extents must be >= 0",
+                at(self.name, &self.r, i)
+            ))
         }
     }
 }
@@ -98,7 +114,10 @@ pub struct Points2<'a> {
 impl<'a> Points2<'a> {
     /// The rows of `x` as 2D points.
     pub fn new(x: &'a Input<'_, T>) -> PyResult<Self> {
-        Ok(Self { r: x.rows(&[2])?, name: x.name() })
+        Ok(Self {
+            r: x.rows(&[2])?,
+            name: x.name(),
+        })
     }
 }
 
@@ -131,7 +150,7 @@ pub enum Rule {
 
 /// One value per row, shape `(N,)` or a scalar.
 pub struct Scalars<'a> {
-    r: Rows<'a, T>,
+    pub(crate) r: Rows<'a, T>,
     name: &'static str,
     rule: Rule,
 }
@@ -139,7 +158,11 @@ pub struct Scalars<'a> {
 impl<'a> Scalars<'a> {
     /// The values of `x` under `rule`.
     pub fn new(x: &'a Input<'_, T>, rule: Rule) -> PyResult<Self> {
-        Ok(Self { r: x.rows(&[])?, name: x.name(), rule })
+        Ok(Self {
+            r: x.rows(&[])?,
+            name: x.name(),
+            rule,
+        })
     }
 
     #[inline(always)]
@@ -171,8 +194,12 @@ impl Decode for Scalars<'_> {
         Some(match self.rule {
             Rule::NotNan => format!("{at} is NaN"),
             Rule::Finite => format!("{at} is not finite ({x}); NaN and infinity are not accepted"),
-            Rule::NonNegative if x.is_finite() => format!("{at} is negative ({x}); it must be >= 0"),
-            Rule::NonNegative => format!("{at} is not finite ({x}); NaN and infinity are not accepted"),
+            Rule::NonNegative if x.is_finite() => {
+                format!("{at} is negative ({x}); it must be >= 0")
+            }
+            Rule::NonNegative => {
+                format!("{at} is not finite ({x}); NaN and infinity are not accepted")
+            }
         })
     }
 }
@@ -243,7 +270,8 @@ impl Decode for Rays<'_> {
             return Some(e);
         }
         let (t0, t1) = (self.t0.get(i).0, self.t1.get(i).0);
-        (!(t0 <= t1)).then(|| format!("t_min > t_max at row {i} ({t0} > {t1}); the ray interval is empty"))
+        (!(t0 <= t1))
+            .then(|| format!("t_min > t_max at row {i} ({t0} > {t1}); the ray interval is empty"))
     }
 }
 
@@ -256,7 +284,10 @@ pub struct Spheres<'a> {
 impl<'a> Spheres<'a> {
     /// The spheres of the two arrays.
     pub fn new(centers: &'a Input<'_, T>, radii: &'a Input<'_, T>) -> PyResult<Self> {
-        Ok(Self { c: Points::new(centers)?, r: Scalars::new(radii, Rule::NonNegative)? })
+        Ok(Self {
+            c: Points::new(centers)?,
+            r: Scalars::new(radii, Rule::NonNegative)?,
+        })
     }
 }
 
@@ -275,6 +306,26 @@ impl Decode for Spheres<'_> {
     fn diagnose(&self, i: usize) -> Option<String> {
         self.c.diagnose(i).or_else(|| self.r.diagnose(i))
     }
+    #[inline(always)]
+    fn get_block(&self, base: usize, out: &mut [Sphere]) -> bool {
+        let len = out.len();
+        match (self.c.r.block(base, len), self.r.r.block(base, len)) {
+            (Some(c), Some(r)) if c.len() == 3 * len && r.len() == len => {
+                let ok_c = c.iter().fold(true, |ok, x| ok & x.is_finite());
+                let ok_r = r
+                    .iter()
+                    .fold(true, |ok, x| ok & x.is_finite() & (*x >= 0.0));
+                for ((o, c), r) in out.iter_mut().zip(c.chunks_exact(3)).zip(r) {
+                    *o = Sphere {
+                        center: Vec3::new(c[0], c[1], c[2]),
+                        radius: *r,
+                    };
+                }
+                ok_c & ok_r
+            }
+            _ => rowwise(self, base, out),
+        }
+    }
 }
 
 /// Boxes: `mins (N, 3)`, `maxs (N, 3)`, finite, `min ≤ max` on every axis (`Aabb::new`; flat
@@ -289,7 +340,12 @@ pub struct Aabbs<'a> {
 impl<'a> Aabbs<'a> {
     /// The boxes of the two arrays.
     pub fn new(mins: &'a Input<'_, T>, maxs: &'a Input<'_, T>) -> PyResult<Self> {
-        Ok(Self { lo: mins.rows(&[3])?, hi: maxs.rows(&[3])?, lo_name: mins.name(), hi_name: maxs.name() })
+        Ok(Self {
+            lo: mins.rows(&[3])?,
+            hi: maxs.rows(&[3])?,
+            lo_name: mins.name(),
+            hi_name: maxs.name(),
+        })
     }
 
     /// The raw corner rows (for the batch paths, which build `Aabb`s themselves).
@@ -314,7 +370,13 @@ impl Decode for Aabbs<'_> {
     #[inline(always)]
     fn get(&self, i: usize) -> (Aabb, bool) {
         let (lo, hi) = self.corners(i);
-        (Aabb { min: v3(lo), max: v3(hi) }, box_ok(&lo, &hi))
+        (
+            Aabb {
+                min: v3(lo),
+                max: v3(hi),
+            },
+            box_ok(&lo, &hi),
+        )
     }
     fn diagnose(&self, i: usize) -> Option<String> {
         let (lo, hi) = self.corners(i);
@@ -329,6 +391,29 @@ impl Decode for Aabbs<'_> {
             "{} > {} at row {i} on axis {k} ({} > {}); a box needs min <= max",
             self.lo_name, self.hi_name, lo[k], hi[k]
         ))
+    }
+    #[inline(always)]
+    fn get_block(&self, base: usize, out: &mut [Aabb]) -> bool {
+        let len = out.len();
+        match (self.lo.block(base, len), self.hi.block(base, len)) {
+            (Some(lo), Some(hi)) if lo.len() == 3 * len && hi.len() == 3 * len => {
+                let ok = lo.iter().zip(hi).fold(true, |ok, (a, b)| {
+                    ok & a.is_finite() & b.is_finite() & (a <= b)
+                });
+                for ((o, a), b) in out
+                    .iter_mut()
+                    .zip(lo.chunks_exact(3))
+                    .zip(hi.chunks_exact(3))
+                {
+                    *o = Aabb {
+                        min: Vec3::new(a[0], a[1], a[2]),
+                        max: Vec3::new(b[0], b[1], b[2]),
+                    };
+                }
+                ok
+            }
+            _ => rowwise(self, base, out),
+        }
     }
 }
 
@@ -345,7 +430,11 @@ pub struct Obbs<'a> {
 
 impl<'a> Obbs<'a> {
     /// The oriented boxes of the three arrays.
-    pub fn new(centers: &'a Input<'_, T>, axes: &'a Input<'_, T>, halves: &'a Input<'_, T>) -> PyResult<Self> {
+    pub fn new(
+        centers: &'a Input<'_, T>,
+        axes: &'a Input<'_, T>,
+        halves: &'a Input<'_, T>,
+    ) -> PyResult<Self> {
         Ok(Self {
             c: Points::new(centers)?,
             ax: axes.rows(&[3, 3])?,
@@ -361,7 +450,11 @@ impl<'a> Obbs<'a> {
 }
 
 fn axes_of(a: &[T; 9]) -> [Vec3; 3] {
-    [Vec3::new(a[0], a[1], a[2]), Vec3::new(a[3], a[4], a[5]), Vec3::new(a[6], a[7], a[8])]
+    [
+        Vec3::new(a[0], a[1], a[2]),
+        Vec3::new(a[3], a[4], a[5]),
+        Vec3::new(a[6], a[7], a[8]),
+    ]
 }
 
 impl Decode for Obbs<'_> {
@@ -391,7 +484,10 @@ impl Decode for Obbs<'_> {
             return Some(not_finite(self.h_name, &self.h, i, &h));
         }
         if h.iter().any(|&x| x < 0.0) {
-            return Some(format!("{} is negative ({h:?}); half-extents must be >= 0", at(self.h_name, &self.h, i)));
+            return Some(format!(
+                "{} is negative ({h:?}); half-extents must be >= 0",
+                at(self.h_name, &self.h, i)
+            ));
         }
         Obb::new(center, axes_of(&a), v3(h)).err().map(|_| {
             format!(
@@ -411,7 +507,10 @@ pub struct Tris<'a> {
 impl<'a> Tris<'a> {
     /// The triangles of `x`.
     pub fn new(x: &'a Input<'_, T>) -> PyResult<Self> {
-        Ok(Self { r: x.rows(&[3, 3])?, name: x.name() })
+        Ok(Self {
+            r: x.rows(&[3, 3])?,
+            name: x.name(),
+        })
     }
 }
 
@@ -443,7 +542,11 @@ pub struct Planes<'a> {
 impl<'a> Planes<'a> {
     /// The planes of the two arrays.
     pub fn new(normals: &'a Input<'_, T>, d: &'a Input<'_, T>) -> PyResult<Self> {
-        Ok(Self { n: normals.rows(&[3])?, n_name: normals.name(), d: Scalars::new(d, Rule::Finite)? })
+        Ok(Self {
+            n: normals.rows(&[3])?,
+            n_name: normals.name(),
+            d: Scalars::new(d, Rule::Finite)?,
+        })
     }
 }
 
@@ -466,7 +569,10 @@ impl Decode for Planes<'_> {
             return Some(not_finite(self.n_name, &self.n, i, &a));
         }
         if a == [0.0; 3] {
-            return Some(format!("{} is the zero vector; a plane normal must be non-zero", at(self.n_name, &self.n, i)));
+            return Some(format!(
+                "{} is the zero vector; a plane normal must be non-zero",
+                at(self.n_name, &self.n, i)
+            ));
         }
         self.d.diagnose(i)
     }
@@ -483,7 +589,12 @@ pub struct Kdops<'a, const N: usize> {
 impl<'a, const N: usize> Kdops<'a, N> {
     /// The k-DOPs of the two arrays (their width is `N`, checked here).
     pub fn new(mins: &'a Input<'_, T>, maxs: &'a Input<'_, T>) -> PyResult<Self> {
-        Ok(Self { lo: mins.rows(&[N])?, hi: maxs.rows(&[N])?, lo_name: mins.name(), hi_name: maxs.name() })
+        Ok(Self {
+            lo: mins.rows(&[N])?,
+            hi: maxs.rows(&[N])?,
+            lo_name: mins.name(),
+            hi_name: maxs.name(),
+        })
     }
 }
 
@@ -537,7 +648,13 @@ impl<'a> Frusta<'a> {
             Some((a, b)) => (Some((a.rows(&[2])?, b.rows(&[2])?)), (a.name(), b.name())),
             None => (None, ("ndc_min", "ndc_max")),
         };
-        Ok(Self { m: view_proj.rows(&[4, 4])?, name: view_proj.name(), depth, rect, rect_names })
+        Ok(Self {
+            m: view_proj.rows(&[4, 4])?,
+            name: view_proj.name(),
+            depth,
+            rect,
+            rect_names,
+        })
     }
 
     fn build(&self, i: usize) -> Result<Frustum, String> {
@@ -566,7 +683,10 @@ impl<'a> Frusta<'a> {
 
 /// A frustum standing in for an invalid row (never returned).
 const NO_FRUSTUM: Frustum = Frustum {
-    planes: [Plane { normal: Vec3::X, d: 0.0 }; 6],
+    planes: [Plane {
+        normal: Vec3::X,
+        d: 0.0,
+    }; 6],
     corners: [Vec3::ZERO; 8],
 };
 

@@ -20,7 +20,9 @@ pub fn rect<'a, 'py>(
     match (lo, hi) {
         (None, None) => Ok(None),
         (Some(a), Some(b)) => Ok(Some((a, b))),
-        _ => Err(value_error("ndc_min and ndc_max go together: give both or neither".into())),
+        _ => Err(value_error(
+            "ndc_min and ndc_max go together: give both or neither".into(),
+        )),
     }
 }
 
@@ -30,7 +32,11 @@ macro_rules! frusta {
         let $view_proj = crate::arrays::input::<T>($view_proj, "view_proj")?;
         let $ndc_min = opt_input::<T>($ndc_min, "ndc_min")?;
         let $ndc_max = opt_input::<T>($ndc_max, "ndc_max")?;
-        let $view_proj = Cached::new(Frusta::new(&$view_proj, depth_range($depth)?, rect(&$ndc_min, &$ndc_max)?)?);
+        let $view_proj = Cached::new(Frusta::new(
+            &$view_proj,
+            depth_range($depth)?,
+            rect(&$ndc_min, &$ndc_max)?,
+        )?);
     };
 }
 
@@ -49,7 +55,11 @@ macro_rules! vs_sphere {
         ) -> Obj<'py> {
             frusta!(view_proj, ndc_min, ndc_max, depth);
             inputs!(centers, radii);
-            classes(py, &(view_proj, Spheres::new(&centers, &radii)?), |(f, s)| $f(&f, &s))
+            classes(
+                py,
+                &(view_proj, Spheres::new(&centers, &radii)?),
+                |(f, s)| $f(&f, &s),
+            )
         }
     };
 }
@@ -69,7 +79,11 @@ macro_rules! vs_aabb {
         ) -> Obj<'py> {
             frusta!(view_proj, ndc_min, ndc_max, depth);
             inputs!(box_min, box_max);
-            classes(py, &(view_proj, Aabbs::new(&box_min, &box_max)?), |(f, b)| $f(&f, &b))
+            classes(
+                py,
+                &(view_proj, Aabbs::new(&box_min, &box_max)?),
+                |(f, b)| $f(&f, &b),
+            )
         }
     };
 }
@@ -90,7 +104,11 @@ macro_rules! vs_obb {
         ) -> Obj<'py> {
             frusta!(view_proj, ndc_min, ndc_max, depth);
             inputs!(centers, axes, halves);
-            classes(py, &(view_proj, Obbs::new(&centers, &axes, &halves)?), |(f, b)| $f(&f, &b))
+            classes(
+                py,
+                &(view_proj, Obbs::new(&centers, &axes, &halves)?),
+                |(f, b)| $f(&f, &b),
+            )
         }
     };
 }
@@ -113,7 +131,9 @@ pub fn frustum_frustum_point<'py>(
 ) -> Obj<'py> {
     frusta!(view_proj, ndc_min, ndc_max, depth);
     inputs!(points);
-    col(py, &(view_proj, Points::new(&points)?), |(f, p)| q::frustum_point(&f, p))
+    col(py, &(view_proj, Points::new(&points)?), |(f, p)| {
+        q::frustum_point(&f, p)
+    })
 }
 
 /// The frusta themselves: `(normals (N, 6, 3), d (N, 6), corners (N, 8, 3))`, planes in the
@@ -134,13 +154,23 @@ pub fn frustum_from_view_projection<'py>(
     let (nn, dd, cc) = py
         .allow_threads(|| {
             map::<_, (Vec<N6>, Vec<D6>, Vec<C8>)>(n, &view_proj, |f: Frustum| {
-                (f.planes.map(|p| p.normal.to_array()), f.planes.map(|p| p.d), f.corners.map(|c| c.to_array()))
+                (
+                    f.planes.map(|p| p.normal.to_array()),
+                    f.planes.map(|p| p.d),
+                    f.corners.map(|c| c.to_array()),
+                )
             })
         })
         .map_err(value_error)?;
-    let nn: Vec<T> = nn.iter().flat_map(|r| r.iter().flatten().copied()).collect();
+    let nn: Vec<T> = nn
+        .iter()
+        .flat_map(|r| r.iter().flatten().copied())
+        .collect();
     let dd: Vec<T> = dd.iter().flatten().copied().collect();
-    let cc: Vec<T> = cc.iter().flat_map(|r| r.iter().flatten().copied()).collect();
+    let cc: Vec<T> = cc
+        .iter()
+        .flat_map(|r| r.iter().flatten().copied())
+        .collect();
     let nn = nn.into_pyarray(py).reshape([n, 6, 3])?.into_any();
     let dd = dd.into_pyarray(py).reshape([n, 6])?.into_any();
     let cc = cc.into_pyarray(py).reshape([n, 8, 3])?.into_any();

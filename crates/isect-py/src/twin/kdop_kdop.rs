@@ -25,21 +25,42 @@ pub fn slabs(x: &Input<'_, T>) -> PyResult<usize> {
 macro_rules! with_slabs {
     ($w:expr, |$n:ident| $body:expr) => {
         match $w {
-            3 => { const $n: usize = 3; $body }
-            7 => { const $n: usize = 7; $body }
-            9 => { const $n: usize = 9; $body }
-            _ => { const $n: usize = 13; $body }
+            3 => {
+                const $n: usize = 3;
+                $body
+            }
+            7 => {
+                const $n: usize = 7;
+                $body
+            }
+            9 => {
+                const $n: usize = 9;
+                $body
+            }
+            _ => {
+                const $n: usize = 13;
+                $body
+            }
         }
     };
 }
 pub(crate) use with_slabs;
 
 /// Pairs of k-DOPs, slab test.
-pub fn kdop_kdop_overlap<'py>(py: Python<'py>, a_min: &Any<'py>, a_max: &Any<'py>, b_min: &Any<'py>, b_max: &Any<'py>) -> Obj<'py> {
+pub fn kdop_kdop_overlap<'py>(
+    py: Python<'py>,
+    a_min: &Any<'py>,
+    a_max: &Any<'py>,
+    b_min: &Any<'py>,
+    b_max: &Any<'py>,
+) -> Obj<'py> {
     inputs!(a_min, a_max, b_min, b_max);
     let w = slabs(&a_min)?;
     with_slabs!(w, |N| {
-        let d = (Kdops::<N>::new(&a_min, &a_max)?, Kdops::<N>::new(&b_min, &b_max)?);
+        let d = (
+            Kdops::<N>::new(&a_min, &a_max)?,
+            Kdops::<N>::new(&b_min, &b_max)?,
+        );
         col(py, &d, |(a, b)| q::overlap(&a, &b))
     })
 }
@@ -58,7 +79,11 @@ macro_rules! translated {
             inputs!(a_min, a_max, b_min, b_max, offsets);
             let w = slabs(&a_min)?;
             with_slabs!(w, |N| {
-                let d = (Kdops::<N>::new(&a_min, &a_max)?, Kdops::<N>::new(&b_min, &b_max)?, Points::new(&offsets)?);
+                let d = (
+                    Kdops::<N>::new(&a_min, &a_max)?,
+                    Kdops::<N>::new(&b_min, &b_max)?,
+                    Points::new(&offsets)?,
+                );
                 col(py, &d, |(a, b, o)| $f(&a, &b, o))
             })
         }
@@ -66,4 +91,7 @@ macro_rules! translated {
 }
 
 translated!(kdop_kdop_overlap_translated, q::overlap_translated);
-translated!(kdop_kdop_overlap_translated_exact, q::overlap_translated_exact);
+translated!(
+    kdop_kdop_overlap_translated_exact,
+    q::overlap_translated_exact
+);

@@ -7,7 +7,9 @@
 //! function over every row with the GIL released, and builds the output arrays.
 
 pub use super::{m, T};
-use crate::arrays::{bad_row, decode_block, decoded_len, first_bad, map, run_chunks, value_error, Decode};
+use crate::arrays::{
+    bad_row, decode_block, decoded_len, first_bad, map, run_chunks, value_error, Decode,
+};
 use numpy::{Element, IntoPyArray};
 use pyo3::prelude::*;
 use pyo3::types::PyTuple;
@@ -73,12 +75,18 @@ where
     A: Element + Send + Sync + Copy + Default + 'static,
 {
     let n = decoded_len(d)?;
-    let (a,) = py.allow_threads(|| map::<D, (Vec<A>,)>(n, d, &f)).map_err(value_error)?;
+    let (a,) = py
+        .allow_threads(|| map::<D, (Vec<A>,)>(n, d, &f))
+        .map_err(value_error)?;
     Ok(arr(py, a))
 }
 
 /// A classification per row as `int8` codes.
-pub fn classes<'py, D: Decode>(py: Python<'py>, d: &D, f: impl Fn(D::Out) -> isect::Classification + Sync) -> Obj<'py> {
+pub fn classes<'py, D: Decode>(
+    py: Python<'py>,
+    d: &D,
+    f: impl Fn(D::Out) -> isect::Classification + Sync,
+) -> Obj<'py> {
     col(py, d, |x| crate::class_code(f(x)))
 }
 
@@ -101,7 +109,11 @@ pub fn hits<'py, D: Decode>(
 }
 
 /// A clipped parameter interval per row: `(hit, t_enter, t_exit)`, NaN where no hit.
-pub fn intervals<'py, D: Decode>(py: Python<'py>, d: &D, f: impl Fn(D::Out) -> Option<(T, T)> + Sync) -> Obj<'py> {
+pub fn intervals<'py, D: Decode>(
+    py: Python<'py>,
+    d: &D,
+    f: impl Fn(D::Out) -> Option<(T, T)> + Sync,
+) -> Obj<'py> {
     let n = decoded_len(d)?;
     let (h, a, b) = py
         .allow_threads(|| {
@@ -141,7 +153,9 @@ pub fn depth_range(depth: &Bound<'_, PyAny>) -> PyResult<super::m::geom::DepthRa
     match s.as_str() {
         "zero_to_one" => Ok(DepthRange::ZeroToOne),
         "neg_one_to_one" => Ok(DepthRange::NegOneToOne),
-        _ => Err(value_error(format!("depth: expected \"zero_to_one\" or \"neg_one_to_one\", got {s:?}"))),
+        _ => Err(value_error(format!(
+            "depth: expected \"zero_to_one\" or \"neg_one_to_one\", got {s:?}"
+        ))),
     }
 }
 

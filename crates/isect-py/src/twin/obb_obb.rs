@@ -21,7 +21,10 @@ macro_rules! pair {
             b_halves: &Any<'py>,
         ) -> Obj<'py> {
             inputs!(a_centers, a_axes, a_halves, b_centers, b_axes, b_halves);
-            let d = (Obbs::new(&a_centers, &a_axes, &a_halves)?, Obbs::new(&b_centers, &b_axes, &b_halves)?);
+            let d = (
+                Obbs::new(&a_centers, &a_axes, &a_halves)?,
+                Obbs::new(&b_centers, &b_axes, &b_halves)?,
+            );
             col(py, &d, |(a, b)| $f(&a, &b))
         }
     };

@@ -10,7 +10,13 @@ type Any<'py> = Bound<'py, PyAny>;
 macro_rules! vs_aabb {
     ($name:ident, $f:path) => {
         /// Planes against boxes given by corners.
-        pub fn $name<'py>(py: Python<'py>, normals: &Any<'py>, d: &Any<'py>, box_min: &Any<'py>, box_max: &Any<'py>) -> Obj<'py> {
+        pub fn $name<'py>(
+            py: Python<'py>,
+            normals: &Any<'py>,
+            d: &Any<'py>,
+            box_min: &Any<'py>,
+            box_max: &Any<'py>,
+        ) -> Obj<'py> {
             inputs!(normals, d, box_min, box_max);
             let dec = (Planes::new(&normals, &d)?, Aabbs::new(&box_min, &box_max)?);
             classes(py, &dec, |(p, b)| $f(&p, &b))
@@ -30,7 +36,10 @@ macro_rules! vs_obb {
             halves: &Any<'py>,
         ) -> Obj<'py> {
             inputs!(normals, d, centers, axes, halves);
-            let dec = (Planes::new(&normals, &d)?, Obbs::new(&centers, &axes, &halves)?);
+            let dec = (
+                Planes::new(&normals, &d)?,
+                Obbs::new(&centers, &axes, &halves)?,
+            );
             classes(py, &dec, |(p, b)| $f(&p, &b))
         }
     };
@@ -39,7 +48,13 @@ macro_rules! vs_obb {
 macro_rules! vs_sphere {
     ($name:ident, $f:path) => {
         /// Planes against spheres.
-        pub fn $name<'py>(py: Python<'py>, normals: &Any<'py>, d: &Any<'py>, centers: &Any<'py>, radii: &Any<'py>) -> Obj<'py> {
+        pub fn $name<'py>(
+            py: Python<'py>,
+            normals: &Any<'py>,
+            d: &Any<'py>,
+            centers: &Any<'py>,
+            radii: &Any<'py>,
+        ) -> Obj<'py> {
             inputs!(normals, d, centers, radii);
             let dec = (Planes::new(&normals, &d)?, Spheres::new(&centers, &radii)?);
             classes(py, &dec, |(p, s)| $f(&p, &s))

@@ -7,8 +7,10 @@ use super::m::batch;
 use super::m::geom::{Aabb, Ray};
 use super::m::query::ray_box as q;
 use super::m::Vec3;
-use super::{arr, col, hits, inputs, intervals, tuple, One, Obj, BLOCK, T};
-use crate::arrays::{bad_row, decode_block, decoded_len, first_bad, run_chunks, value_error, Cached, Mapped};
+use super::{arr, col, hits, inputs, intervals, tuple, Obj, One, BLOCK, T};
+use crate::arrays::{
+    bad_row, decode_block, decoded_len, first_bad, run_chunks, value_error, Cached, Mapped,
+};
 use pyo3::prelude::*;
 
 type Any<'py> = Bound<'py, PyAny>;
@@ -27,7 +29,10 @@ macro_rules! vs_aabb {
             t_max: &Any<'py>,
         ) -> Obj<'py> {
             inputs!(origins, dirs, box_min, box_max, t_min, t_max);
-            let d = (Cached::new(Rays::new(&origins, &dirs, &t_min, &t_max)?), Aabbs::new(&box_min, &box_max)?);
+            let d = (
+                Cached::new(Rays::new(&origins, &dirs, &t_min, &t_max)?),
+                Aabbs::new(&box_min, &box_max)?,
+            );
             $out(py, &d, |(r, b)| $f(&r, &b))
         }
     };
@@ -63,7 +68,10 @@ fn many<'py>(py: Python<'py>, ray: Ray, boxes: &Aabbs<'_>) -> Obj<'py> {
     let n = decoded_len(boxes)?;
     let r = py.allow_threads(|| {
         run_chunks::<(Vec<bool>, Vec<T>)>(n, |base, (h, t)| {
-            let mut buf = [Aabb { min: Vec3::ZERO, max: Vec3::ZERO }; BLOCK];
+            let mut buf = [Aabb {
+                min: Vec3::ZERO,
+                max: Vec3::ZERO,
+            }; BLOCK];
             let mut ok = true;
             for (j, (h, t)) in h.chunks_mut(BLOCK).zip(t.chunks_mut(BLOCK)).enumerate() {
                 let buf = &mut buf[..h.len()];
@@ -101,7 +109,9 @@ pub fn ray_box_slope<'py>(
     t_max: &Any<'py>,
 ) -> Obj<'py> {
     inputs!(origins, dirs, box_min, box_max, t_min, t_max);
-    let rays = Mapped(Rays::new(&origins, &dirs, &t_min, &t_max)?, |r: Ray| q::SlopeRay::new(&r));
+    let rays = Mapped(Rays::new(&origins, &dirs, &t_min, &t_max)?, |r: Ray| {
+        q::SlopeRay::new(&r)
+    });
     let d = (Cached::new(rays), Aabbs::new(&box_min, &box_max)?);
     col(py, &d, |(r, b)| q::slope(&r, &b))
 }
@@ -118,7 +128,9 @@ pub fn ray_box_slope_hit<'py>(
     t_max: &Any<'py>,
 ) -> Obj<'py> {
     inputs!(origins, dirs, box_min, box_max, t_min, t_max);
-    let rays = Mapped(Rays::new(&origins, &dirs, &t_min, &t_max)?, |r: Ray| q::SlopeRay::new(&r));
+    let rays = Mapped(Rays::new(&origins, &dirs, &t_min, &t_max)?, |r: Ray| {
+        q::SlopeRay::new(&r)
+    });
     let d = (Cached::new(rays), Aabbs::new(&box_min, &box_max)?);
     hits(py, &d, |(r, b)| q::slope_hit(&r, &b))
 }
@@ -138,7 +150,10 @@ macro_rules! vs_obb {
             t_max: &Any<'py>,
         ) -> Obj<'py> {
             inputs!(origins, dirs, centers, axes, halves, t_min, t_max);
-            let d = (Cached::new(Rays::new(&origins, &dirs, &t_min, &t_max)?), Obbs::new(&centers, &axes, &halves)?);
+            let d = (
+                Cached::new(Rays::new(&origins, &dirs, &t_min, &t_max)?),
+                Obbs::new(&centers, &axes, &halves)?,
+            );
             $out(py, &d, |(r, b)| $f(&r, &b))
         }
     };
@@ -163,7 +178,10 @@ macro_rules! vs_kdop {
             inputs!(origins, dirs, kdop_min, kdop_max, t_min, t_max);
             let w = slabs(&kdop_min)?;
             super::kdop_kdop::with_slabs!(w, |N| {
-                let d = (Cached::new(Rays::new(&origins, &dirs, &t_min, &t_max)?), Kdops::<N>::new(&kdop_min, &kdop_max)?);
+                let d = (
+                    Cached::new(Rays::new(&origins, &dirs, &t_min, &t_max)?),
+                    Kdops::<N>::new(&kdop_min, &kdop_max)?,
+                );
                 $out(py, &d, |(r, k)| q::$f::<N>(&r, &k))
             })
         }
@@ -188,11 +206,18 @@ macro_rules! vs_poly {
         ) -> Obj<'py> {
             inputs!(origins, dirs, normals, d, t_min, t_max);
             let poly = super::sat::polyhedron(&normals, &d, None, py.None().bind(py))?;
-            let dec = (Cached::new(Rays::new(&origins, &dirs, &t_min, &t_max)?), One(&poly));
+            let dec = (
+                Cached::new(Rays::new(&origins, &dirs, &t_min, &t_max)?),
+                One(&poly),
+            );
             $out(py, &dec, |(r, p)| $f(&r, p))
         }
     };
 }
 
 vs_poly!(ray_box_convex_polyhedron, hits, q::convex_polyhedron);
-vs_poly!(ray_box_convex_polyhedron_interval, intervals, q::convex_polyhedron_interval);
+vs_poly!(
+    ray_box_convex_polyhedron_interval,
+    intervals,
+    q::convex_polyhedron_interval
+);

@@ -4,7 +4,7 @@
 use super::dec::{v3, Points2, Rays};
 use super::m::geom::{Plane, Polygon};
 use super::m::query::ray_polygon as q;
-use super::{col, hits, inputs, One, Obj, T};
+use super::{col, hits, inputs, Obj, One, T};
 use crate::arrays::{opt_input, value_error, Cached, Input};
 use pyo3::prelude::*;
 
@@ -25,7 +25,11 @@ fn vertex_rows<const W: usize>(x: &Input<'_, T>) -> PyResult<Vec<[T; W]>> {
 
 /// The polygon of `vertices (M, 3)`, with its plane from Newell's method (`Polygon::new`) or,
 /// when given, `plane_normal (3,)`, `plane_d ()` (`Polygon::with_plane`).
-fn polygon(vertices: &Input<'_, T>, plane_normal: &Any<'_>, plane_d: &Any<'_>) -> PyResult<Polygon> {
+fn polygon(
+    vertices: &Input<'_, T>,
+    plane_normal: &Any<'_>,
+    plane_d: &Any<'_>,
+) -> PyResult<Polygon> {
     let verts: Vec<_> = vertex_rows::<3>(vertices)?.into_iter().map(v3).collect();
     let pn = opt_input::<T>(plane_normal, "plane_normal")?;
     let pd = opt_input::<T>(plane_d, "plane_d")?;
@@ -34,11 +38,23 @@ fn polygon(vertices: &Input<'_, T>, plane_normal: &Any<'_>, plane_d: &Any<'_>) -
         (Some(n), Some(d)) => {
             let (n, d) = (n.finite_rows(&[3])?, d.finite_rows(&[])?);
             if n.n != 1 || d.n != 1 {
-                return Err(value_error("plane_normal, plane_d: expected shapes (3,) and () (one plane)".into()));
+                return Err(value_error(
+                    "plane_normal, plane_d: expected shapes (3,) and () (one plane)".into(),
+                ));
             }
-            Polygon::with_plane(verts, Plane { normal: v3(n.arr::<3>(0)), d: d.at(0) })
+            Polygon::with_plane(
+                verts,
+                Plane {
+                    normal: v3(n.arr::<3>(0)),
+                    d: d.at(0),
+                },
+            )
         }
-        _ => return Err(value_error("plane_normal and plane_d go together: give both or neither".into())),
+        _ => {
+            return Err(value_error(
+                "plane_normal and plane_d go together: give both or neither".into(),
+            ))
+        }
     };
     made.map_err(|e| value_error(format!("vertices: {e}")))
 }
@@ -59,7 +75,10 @@ macro_rules! ray_poly {
         ) -> Obj<'py> {
             inputs!(origins, dirs, vertices, t_min, t_max);
             let poly = polygon(&vertices, plane_normal, plane_d)?;
-            let d = (Cached::new(Rays::new(&origins, &dirs, &t_min, &t_max)?), One(&poly));
+            let d = (
+                Cached::new(Rays::new(&origins, &dirs, &t_min, &t_max)?),
+                One(&poly),
+            );
             hits(py, &d, |(r, p)| $f(&r, p))
         }
     };
@@ -69,7 +88,11 @@ ray_poly!(ray_polygon_crossings, q::crossings);
 ray_poly!(ray_polygon_winding_number, q::winding_number);
 
 /// 2D points against one outline: even-odd, closed.
-pub fn ray_polygon_point_in_polygon_crossings<'py>(py: Python<'py>, points: &Any<'py>, vertices: &Any<'py>) -> Obj<'py> {
+pub fn ray_polygon_point_in_polygon_crossings<'py>(
+    py: Python<'py>,
+    points: &Any<'py>,
+    vertices: &Any<'py>,
+) -> Obj<'py> {
     inputs!(points, vertices);
     let verts = vertex_rows::<2>(&vertices)?;
     let d = (Points2::new(&points)?, One(&verts));
@@ -77,7 +100,11 @@ pub fn ray_polygon_point_in_polygon_crossings<'py>(py: Python<'py>, points: &Any
 }
 
 /// 2D winding numbers of one outline around points.
-pub fn ray_polygon_winding_number_2d<'py>(py: Python<'py>, points: &Any<'py>, vertices: &Any<'py>) -> Obj<'py> {
+pub fn ray_polygon_winding_number_2d<'py>(
+    py: Python<'py>,
+    points: &Any<'py>,
+    vertices: &Any<'py>,
+) -> Obj<'py> {
     inputs!(points, vertices);
     let verts = vertex_rows::<2>(&vertices)?;
     let d = (Points2::new(&points)?, One(&verts));

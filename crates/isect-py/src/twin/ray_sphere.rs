@@ -22,13 +22,20 @@ macro_rules! rs {
             t_max: &Any<'py>,
         ) -> Obj<'py> {
             inputs!(origins, dirs, centers, radii, t_min, t_max);
-            let d = (Cached::new(Rays::new(&origins, &dirs, &t_min, &t_max)?), Spheres::new(&centers, &radii)?);
+            let d = (
+                Cached::new(Rays::new(&origins, &dirs, &t_min, &t_max)?),
+                Spheres::new(&centers, &radii)?,
+            );
             $out(py, &d, |(r, s)| $f(&r, &s))
         }
     };
 }
 
 rs!(ray_sphere_algebraic, hits, q::algebraic);
-rs!(ray_sphere_algebraic_interval, intervals, q::algebraic_interval);
+rs!(
+    ray_sphere_algebraic_interval,
+    intervals,
+    q::algebraic_interval
+);
 rs!(ray_sphere_geometric, hits, q::geometric);
 rs!(ray_sphere_intersects_exact, col, q::intersects_exact);

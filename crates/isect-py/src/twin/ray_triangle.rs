@@ -40,10 +40,17 @@ fn many<'py>(py: Python<'py>, ray: Ray, tris: &Tris<'_>) -> Obj<'py> {
     let n = crate::arrays::decoded_len(tris)?;
     let r = py.allow_threads(|| {
         run_chunks::<(Vec<bool>, Vec<T>, Vec<T>, Vec<T>)>(n, |base, (h, t, u, v)| {
-            let zero = Triangle { v0: super::m::Vec3::ZERO, v1: super::m::Vec3::ZERO, v2: super::m::Vec3::ZERO };
+            let zero = Triangle {
+                v0: super::m::Vec3::ZERO,
+                v1: super::m::Vec3::ZERO,
+                v2: super::m::Vec3::ZERO,
+            };
             let mut buf = [zero; B];
             let mut ok = true;
-            let blocks = h.chunks_mut(B).zip(t.chunks_mut(B)).zip(u.chunks_mut(B).zip(v.chunks_mut(B)));
+            let blocks = h
+                .chunks_mut(B)
+                .zip(t.chunks_mut(B))
+                .zip(u.chunks_mut(B).zip(v.chunks_mut(B)));
             for (j, ((h, t), (u, v))) in blocks.enumerate() {
                 let b0 = base + j * B;
                 let buf = &mut buf[..h.len()];
@@ -76,7 +83,10 @@ pub fn ray_triangle_moller_trumbore_culling<'py>(
     t_max: &Any<'py>,
 ) -> Obj<'py> {
     inputs!(origins, dirs, tris, t_min, t_max);
-    let d = (Cached::new(Rays::new(&origins, &dirs, &t_min, &t_max)?), Tris::new(&tris)?);
+    let d = (
+        Cached::new(Rays::new(&origins, &dirs, &t_min, &t_max)?),
+        Tris::new(&tris)?,
+    );
     tri_hits(py, &d, |(r, t)| q::moller_trumbore_culling(&r, &t))
 }
 
@@ -90,8 +100,13 @@ pub fn ray_triangle_with_normal<'py>(
     t_max: &Any<'py>,
 ) -> Obj<'py> {
     inputs!(origins, dirs, tris, t_min, t_max);
-    let pre = Cached::new(Mapped(Tris::new(&tris)?, |t: Triangle| q::PrecomputedTriangle::new(&t)));
-    let d = (Cached::new(Rays::new(&origins, &dirs, &t_min, &t_max)?), pre);
+    let pre = Cached::new(Mapped(Tris::new(&tris)?, |t: Triangle| {
+        q::PrecomputedTriangle::new(&t)
+    }));
+    let d = (
+        Cached::new(Rays::new(&origins, &dirs, &t_min, &t_max)?),
+        pre,
+    );
     tri_hits(py, &d, |(r, t)| q::with_normal(&r, &t))
 }
 
@@ -105,8 +120,9 @@ pub fn ray_triangle_watertight<'py>(
     t_max: &Any<'py>,
 ) -> Obj<'py> {
     inputs!(origins, dirs, tris, t_min, t_max);
-    let rays = Mapped(Rays::new(&origins, &dirs, &t_min, &t_max)?, |r: Ray| q::WatertightRay::new(&r));
+    let rays = Mapped(Rays::new(&origins, &dirs, &t_min, &t_max)?, |r: Ray| {
+        q::WatertightRay::new(&r)
+    });
     let d = (Cached::new(rays), Tris::new(&tris)?);
     tri_hits(py, &d, |(r, t)| q::watertight_pre(&r, &t))
 }
-

@@ -28,7 +28,11 @@ pub fn polyhedron(
         if x.shape().len() == 2 && x.shape()[1] == w {
             Ok(())
         } else {
-            Err(value_error(format!("{}: expected shape (M, {w}) for one polyhedron, got {:?}", x.name(), x.shape())))
+            Err(value_error(format!(
+                "{}: expected shape (M, {w}) for one polyhedron, got {:?}",
+                x.name(),
+                x.shape()
+            )))
         }
     };
     two_d(normals, 3)?;
@@ -42,11 +46,20 @@ pub fn polyhedron(
             d.shape()
         )));
     }
-    let planes: Vec<Plane> = (0..nr.n).map(|i| Plane { normal: v3(nr.arr::<3>(i)), d: dr.at(i) }).collect();
+    let planes: Vec<Plane> = (0..nr.n)
+        .map(|i| Plane {
+            normal: v3(nr.arr::<3>(i)),
+            d: dr.at(i),
+        })
+        .collect();
     if let Some(i) = planes.iter().position(|p| p.normal == super::m::Vec3::ZERO) {
-        return Err(value_error(format!("{}: row {i} is the zero vector; a plane normal must be non-zero", normals.name())));
+        return Err(value_error(format!(
+            "{}: row {i} is the zero vector; a plane normal must be non-zero",
+            normals.name()
+        )));
     }
-    let mut poly = ConvexPolyhedron::from_planes(planes).map_err(|e| value_error(format!("{}: {e}", normals.name())))?;
+    let mut poly = ConvexPolyhedron::from_planes(planes)
+        .map_err(|e| value_error(format!("{}: {e}", normals.name())))?;
     if let Some(v) = vertices {
         two_d(v, 3)?;
         let vr = v.finite_rows(&[3])?;
@@ -58,9 +71,13 @@ pub fn polyhedron(
             .map_err(|_| value_error("edges: expected an integer array of shape (E, 2)".into()))?;
         let shape = e.shape();
         if shape.len() != 2 || shape[1] != 2 {
-            return Err(value_error(format!("edges: expected shape (E, 2), got {shape:?}")));
+            return Err(value_error(format!(
+                "edges: expected shape (E, 2), got {shape:?}"
+            )));
         }
-        let flat = e.as_slice().map_err(|_| value_error("edges: array must be C-contiguous".into()))?;
+        let flat = e
+            .as_slice()
+            .map_err(|_| value_error("edges: array must be C-contiguous".into()))?;
         let m = poly.vertices.len() as i64;
         if let Some(k) = flat.iter().position(|&x| !(0..m).contains(&x)) {
             return Err(value_error(format!(
@@ -75,6 +92,7 @@ pub fn polyhedron(
 }
 
 /// One side of a SAT query, decoded per row.
+#[allow(clippy::large_enum_variant)] // one per call
 pub enum SatIn<'a> {
     /// Boxes by corners.
     Aabb(Aabbs<'a>),
@@ -90,6 +108,7 @@ pub enum SatIn<'a> {
 
 /// One row's shape.
 #[derive(Clone, Copy)]
+#[allow(clippy::large_enum_variant)] // a stack value per row; boxing would allocate per row
 pub enum SatVal<'a> {
     /// A box.
     Aabb(Aabb),
@@ -184,8 +203,8 @@ fn names(side: usize, kind: &str) -> PyResult<&'static [&'static str]> {
         "frustum" => 4,
         _ => {
             return Err(value_error(format!(
-                "unknown SAT shape kind {kind:?}: expected aabb, obb, triangle, polyhedron or frustum"
-            )))
+            "unknown SAT shape kind {kind:?}: expected aabb, obb, triangle, polyhedron or frustum"
+        )))
         }
     };
     Ok(if side == 0 { A[k] } else { B[k] })
@@ -203,25 +222,41 @@ fn side<'py>(which: usize, kind: &Any<'py>, args: &Any<'py>) -> PyResult<Side<'p
     let args: Vec<Bound<'py, PyAny>> = args.extract()?;
     let names = names(which, &kind)?;
     if args.len() != names.len() {
-        return Err(value_error(format!("{kind}: expected {} arguments, got {}", names.len(), args.len())));
+        return Err(value_error(format!(
+            "{kind}: expected {} arguments, got {}",
+            names.len(),
+            args.len()
+        )));
     }
     let mut inputs = Vec::new();
     for (x, name) in args.iter().zip(names) {
         let array = !(name.ends_with(".depth") || name.ends_with(".edges"));
-        inputs.push(if array { opt_input::<T>(x, name)? } else { None });
+        inputs.push(if array {
+            opt_input::<T>(x, name)?
+        } else {
+            None
+        });
     }
     Ok(Side { kind, inputs, args })
 }
 
 fn need<'a, 'py>(x: &'a Option<Input<'py, T>>, what: &str) -> PyResult<&'a Input<'py, T>> {
-    x.as_ref().ok_or_else(|| value_error(format!("{what} is required")))
+    x.as_ref()
+        .ok_or_else(|| value_error(format!("{what} is required")))
 }
 
 fn decoder<'a>(s: &'a Side<'_>, poly: Option<&'a ConvexPolyhedron>) -> PyResult<SatIn<'a>> {
     let x = &s.inputs;
     Ok(match s.kind.as_str() {
-        "aabb" => SatIn::Aabb(Aabbs::new(need(&x[0], "box_min")?, need(&x[1], "box_max")?)?),
-        "obb" => SatIn::Obb(Obbs::new(need(&x[0], "centers")?, need(&x[1], "axes")?, need(&x[2], "halves")?)?),
+        "aabb" => SatIn::Aabb(Aabbs::new(
+            need(&x[0], "box_min")?,
+            need(&x[1], "box_max")?,
+        )?),
+        "obb" => SatIn::Obb(Obbs::new(
+            need(&x[0], "centers")?,
+            need(&x[1], "axes")?,
+            need(&x[2], "halves")?,
+        )?),
         "triangle" => SatIn::Tri(Tris::new(need(&x[0], "tris")?)?),
         "polyhedron" => SatIn::Poly(poly.ok_or_else(|| value_error("polyhedron missing".into()))?),
         _ => {
@@ -237,7 +272,13 @@ fn poly_of(s: &Side<'_>) -> PyResult<Option<ConvexPolyhedron>> {
         return Ok(None);
     }
     let x = &s.inputs;
-    polyhedron(need(&x[0], "normals")?, need(&x[1], "d")?, x[2].as_ref(), &s.args[3]).map(Some)
+    polyhedron(
+        need(&x[0], "normals")?,
+        need(&x[1], "d")?,
+        x[2].as_ref(),
+        &s.args[3],
+    )
+    .map(Some)
 }
 
 /// SAT overlap of row pairs of two shape sides; `exact` picks `overlap_exact`.
@@ -253,9 +294,13 @@ pub fn sat_overlap<'py>(
     let (pa, pb) = (poly_of(&a)?, poly_of(&b)?);
     let d = (decoder(&a, pa.as_ref())?, decoder(&b, pb.as_ref())?);
     if exact {
-        col(py, &d, |(x, y)| q::overlap_exact::<dyn SatShape, dyn SatShape>(x.shape(), y.shape()))
+        col(py, &d, |(x, y)| {
+            q::overlap_exact::<dyn SatShape, dyn SatShape>(x.shape(), y.shape())
+        })
     } else {
-        col(py, &d, |(x, y)| q::overlap::<dyn SatShape, dyn SatShape>(x.shape(), y.shape()))
+        col(py, &d, |(x, y)| {
+            q::overlap::<dyn SatShape, dyn SatShape>(x.shape(), y.shape())
+        })
     }
 }
 
@@ -266,4 +311,3 @@ pub fn first_array<'py>(args: &Any<'py>) -> PyResult<Bound<'py, PyAny>> {
         .next()
         .ok_or_else(|| value_error("a SAT shape needs its arrays".into()))
 }
-

@@ -18,7 +18,10 @@ macro_rules! pair {
             b_radii: &Any<'py>,
         ) -> Obj<'py> {
             inputs!(a_centers, a_radii, b_centers, b_radii);
-            let d = (Spheres::new(&a_centers, &a_radii)?, Spheres::new(&b_centers, &b_radii)?);
+            let d = (
+                Spheres::new(&a_centers, &a_radii)?,
+                Spheres::new(&b_centers, &b_radii)?,
+            );
             col(py, &d, |(a, b)| $f(&a, &b))
         }
     };

@@ -10,7 +10,12 @@ type Any<'py> = Bound<'py, PyAny>;
 macro_rules! pair {
     ($name:ident, $f:path) => {
         /// Triangles against boxes given by corners.
-        pub fn $name<'py>(py: Python<'py>, tris: &Any<'py>, box_min: &Any<'py>, box_max: &Any<'py>) -> Obj<'py> {
+        pub fn $name<'py>(
+            py: Python<'py>,
+            tris: &Any<'py>,
+            box_min: &Any<'py>,
+            box_max: &Any<'py>,
+        ) -> Obj<'py> {
             inputs!(tris, box_min, box_max);
             let d = (Tris::new(&tris)?, Aabbs::new(&box_min, &box_max)?);
             col(py, &d, |(t, b)| $f(&t, &b))

@@ -12,15 +12,23 @@ use pyo3::prelude::*;
 type Any<'py> = Bound<'py, PyAny>;
 
 /// Exact overlap of pairs of closed triangles.
-pub fn triangle_triangle_guigue_devillers<'py>(py: Python<'py>, a: &Any<'py>, b: &Any<'py>) -> Obj<'py> {
+pub fn triangle_triangle_guigue_devillers<'py>(
+    py: Python<'py>,
+    a: &Any<'py>,
+    b: &Any<'py>,
+) -> Obj<'py> {
     inputs!(a, b);
-    col(py, &(Tris::new(&a)?, Tris::new(&b)?), |(a, b)| q::guigue_devillers(&a, &b))
+    col(py, &(Tris::new(&a)?, Tris::new(&b)?), |(a, b)| {
+        q::guigue_devillers(&a, &b)
+    })
 }
 
 /// Möller's interval-overlap test (float, not exact).
 pub fn triangle_triangle_moller<'py>(py: Python<'py>, a: &Any<'py>, b: &Any<'py>) -> Obj<'py> {
     inputs!(a, b);
-    col(py, &(Tris::new(&a)?, Tris::new(&b)?), |(a, b)| q::moller(&a, &b))
+    col(py, &(Tris::new(&a)?, Tris::new(&b)?), |(a, b)| {
+        q::moller(&a, &b)
+    })
 }
 
 /// Kind codes of [`triangle_triangle_intersection`].
@@ -38,7 +46,11 @@ const MAX_POINTS: usize = 6;
 
 /// The set two triangles share, per pair: `(kind int8 (N,), points (N, 6, 3), count int8
 /// (N,))` with unused point rows NaN.
-pub fn triangle_triangle_intersection<'py>(py: Python<'py>, a: &Any<'py>, b: &Any<'py>) -> Obj<'py> {
+pub fn triangle_triangle_intersection<'py>(
+    py: Python<'py>,
+    a: &Any<'py>,
+    b: &Any<'py>,
+) -> Obj<'py> {
     inputs!(a, b);
     let d = (Tris::new(&a)?, Tris::new(&b)?);
     let n = decoded_len(&d)?;
@@ -63,7 +75,10 @@ pub fn triangle_triangle_intersection<'py>(py: Python<'py>, a: &Any<'py>, b: &An
             })
         })
         .map_err(value_error)?;
-    let flat: Vec<T> = pts.iter().flat_map(|p| p.iter().flatten().copied()).collect();
+    let flat: Vec<T> = pts
+        .iter()
+        .flat_map(|p| p.iter().flatten().copied())
+        .collect();
     let pts = flat.into_pyarray(py).reshape([n, MAX_POINTS, 3])?;
     tuple(py, [arr(py, kind), pts.into_any(), arr(py, count)])
 }
