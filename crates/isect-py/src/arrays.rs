@@ -652,19 +652,21 @@ where
     }
 }
 
-impl<A, B> Columns for (Vec<A>, Vec<B>, Vec<B>, Vec<B>)
+impl<A, B, C, D> Columns for (Vec<A>, Vec<B>, Vec<C>, Vec<D>)
 where
     A: Send + Sync + Copy + Default + 'static,
     B: Send + Sync + Copy + Default + 'static,
+    C: Send + Sync + Copy + Default + 'static,
+    D: Send + Sync + Copy + Default + 'static,
 {
-    type Item = (A, B, B, B);
-    type Chunk<'a> = (&'a mut [A], &'a mut [B], &'a mut [B], &'a mut [B]);
+    type Item = (A, B, C, D);
+    type Chunk<'a> = (&'a mut [A], &'a mut [B], &'a mut [C], &'a mut [D]);
     fn alloc(n: usize) -> Self {
         (
             vec![A::default(); n],
             vec![B::default(); n],
-            vec![B::default(); n],
-            vec![B::default(); n],
+            vec![C::default(); n],
+            vec![D::default(); n],
         )
     }
     fn par_chunks(&mut self, size: usize) -> impl IndexedParallelIterator<Item = Self::Chunk<'_>> {
@@ -678,7 +680,7 @@ where
         c.0.len()
     }
     #[inline(always)]
-    fn set(c: &mut Self::Chunk<'_>, k: usize, item: (A, B, B, B)) {
+    fn set(c: &mut Self::Chunk<'_>, k: usize, item: (A, B, C, D)) {
         if let (Some(a), Some(b), Some(x), Some(y)) = (
             c.0.get_mut(k),
             c.1.get_mut(k),

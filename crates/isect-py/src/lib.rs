@@ -110,6 +110,13 @@ fn _set_batch(enabled: bool) -> bool {
     USE_BATCH.swap(enabled, Ordering::Relaxed)
 }
 
+/// The SIMD instruction set the library's batch kernels run on this CPU (`"scalar"`,
+/// `"avx2"` or `"avx512"`).
+#[pyfunction]
+fn batch_backend() -> &'static str {
+    isect::f32::batch::best_backend().name()
+}
+
 /// The native module behind the `isect` Python package.
 #[pymodule]
 fn _isect(m: &Bound<'_, PyModule>) -> PyResult<()> {
@@ -119,6 +126,7 @@ fn _isect(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(triangle_is_degenerate, m)?)?;
     m.add_function(wrap_pyfunction!(_raise_value_error, m)?)?;
     m.add_function(wrap_pyfunction!(_set_batch, m)?)?;
+    m.add_function(wrap_pyfunction!(batch_backend, m)?)?;
     m.add("TT_NONE", t32::triangle_triangle::NONE)?;
     m.add("TT_POINT", t32::triangle_triangle::POINT)?;
     m.add("TT_SEGMENT", t32::triangle_triangle::SEGMENT)?;

@@ -184,9 +184,64 @@ pub mod sat {
         })
     }
 
+    /// The first separating axis per pair (see the Python `isect.sat_separating_axis`).
+    #[pyfunction]
+    pub fn sat_separating_axis<'py>(
+        py: Python<'py>,
+        a_kind: &Bound<'py, PyAny>,
+        a_args: &Bound<'py, PyAny>,
+        b_kind: &Bound<'py, PyAny>,
+        b_args: &Bound<'py, PyAny>,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let first = crate::t64::sat::first_array(a_args)?;
+        crate::twin!(&first, |m, T, k| {
+            k::sat::sat_separating_axis(py, a_kind, a_args, b_kind, b_args)
+        })
+    }
+
+    /// Whether a given axis separates each pair (see `isect.sat_separated_on_axis`).
+    #[pyfunction]
+    pub fn sat_separated_on_axis<'py>(
+        py: Python<'py>,
+        a_kind: &Bound<'py, PyAny>,
+        a_args: &Bound<'py, PyAny>,
+        b_kind: &Bound<'py, PyAny>,
+        b_args: &Bound<'py, PyAny>,
+        axes: &Bound<'py, PyAny>,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let first = crate::t64::sat::first_array(a_args)?;
+        crate::twin!(&first, |m, T, k| {
+            k::sat::sat_separated_on_axis(py, a_kind, a_args, b_kind, b_args, axes)
+        })
+    }
+
+    /// SAT overlap with per-pair axis caches (see `isect.sat_overlap_cached`).
+    #[pyfunction]
+    pub fn sat_overlap_cached<'py>(
+        py: Python<'py>,
+        a_kind: &Bound<'py, PyAny>,
+        a_args: &Bound<'py, PyAny>,
+        b_kind: &Bound<'py, PyAny>,
+        b_args: &Bound<'py, PyAny>,
+        cache: &Bound<'py, PyAny>,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let first = crate::t64::sat::first_array(a_args)?;
+        crate::twin!(&first, |m, T, k| {
+            k::sat::sat_overlap_cached(py, a_kind, a_args, b_kind, b_args, cache)
+        })
+    }
+
     /// Adds this family's functions to the module.
     pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
         m.add_function(wrap_pyfunction!(sat_overlap, m)?)?;
+        m.add_function(wrap_pyfunction!(sat_separating_axis, m)?)?;
+        m.add_function(wrap_pyfunction!(sat_separated_on_axis, m)?)?;
+        m.add_function(wrap_pyfunction!(sat_overlap_cached, m)?)?;
+        m.add("SAT_AXIS_NONE", crate::t32::sat::AXIS_NONE)?;
+        m.add("SAT_AXIS_FACE_A", crate::t32::sat::AXIS_FACE_A)?;
+        m.add("SAT_AXIS_FACE_B", crate::t32::sat::AXIS_FACE_B)?;
+        m.add("SAT_AXIS_EDGES", crate::t32::sat::AXIS_EDGES)?;
+        m.add("SAT_AXIS_EXTRA", crate::t32::sat::AXIS_EXTRA)?;
         Ok(())
     }
 }

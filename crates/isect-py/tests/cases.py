@@ -254,7 +254,15 @@ SPECS: List[Spec] = [Spec(name, _s(sig), out) for name, sig, out in TABLE if has
 BY_NAME = {s.name: s for s in SPECS}
 
 # Functions present in isect but missing from the table fail test_table_is_complete.
-NOT_IN_TABLE = {"sat_overlap", "sat_overlap_exact"}  # shape objects: tested in test_sat.py
+NOT_IN_TABLE = {  # shape objects: tested in test_sat.py
+    "sat_overlap",
+    "sat_overlap_exact",
+    "sat_separating_axis",
+    "sat_separated_on_axis",
+    "sat_overlap_cached",
+    "sat_cache",
+    "batch_backend",
+}
 
 ROW_SHAPE = {
     ("ray", "o"): (3,), ("ray", "d"): (3,), ("ray", "t0"): (), ("ray", "t1"): (),

@@ -14,7 +14,8 @@ OUTSIDE, INSIDE, INTERSECTING = 0, 1, 2
 
 
 def q(x) -> Q:
-    return Q(float(x))
+    """The exact rational of a float (a Fraction passes through unchanged)."""
+    return x if isinstance(x, Q) else Q(float(x))
 
 
 def qv(a) -> V:

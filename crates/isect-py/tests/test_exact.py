@@ -21,7 +21,12 @@ N = 400
 
 
 def rng_for(name: str) -> np.random.Generator:
-    return np.random.default_rng(abs(hash(name)) % 2**32)
+    import zlib
+
+    import os
+
+    # ISECT_TEST_SALT varies the inputs (for stress runs); the default run is reproducible.
+    return np.random.default_rng(zlib.crc32((name + os.environ.get("ISECT_TEST_SALT", "")).encode()))
 
 
 def cast(dtype, *xs):

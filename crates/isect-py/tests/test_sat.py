@@ -4,6 +4,7 @@ broadcasting, dtypes, errors, and the exact rational SAT reference."""
 from __future__ import annotations
 
 import itertools
+import zlib
 
 import numpy as np
 import pytest
@@ -55,7 +56,7 @@ def make(kind, rng, n, dtype=np.float64):
 
 @pytest.mark.parametrize("ka,kb", list(itertools.product(KINDS, KINDS)))
 def test_sat_every_pair_against_reference(ka, kb):
-    rng = np.random.default_rng(hash((ka, kb)) % 2**32)
+    rng = np.random.default_rng(zlib.crc32(f"{ka}-{kb}".encode()))
     a, ra = make(ka, rng, N)
     b, rb = make(kb, rng, N)
     n = 1 if ka == kb == "polyhedron" else N  # two single shapes give one row
@@ -69,8 +70,8 @@ def test_sat_every_pair_against_reference(ka, kb):
     # symmetric
     assert isect.sat_overlap_exact(b, a).tolist() == ref
     # float32
-    a32, _ = make(ka, np.random.default_rng(hash((ka, kb)) % 2**32), N, np.float32)
-    b32, _ = make(kb, np.random.default_rng(hash((ka, kb)) % 2**32 + 1), N, np.float32)
+    a32, _ = make(ka, np.random.default_rng(1), N, np.float32)
+    b32, _ = make(kb, np.random.default_rng(2), N, np.float32)
     assert isect.sat_overlap_exact(a32, b32).dtype == np.bool_
 
 
@@ -146,3 +147,48 @@ def test_sat_errors_name_the_argument():
         isect.sat_overlap(isect.ConvexPolyhedron(nn, d[:5], v), good_t)
     with pytest.raises(ValueError, match="expected isect"):
         isect.sat_overlap((b["lo"], b["hi"]), good_t)
+
+
+def test_separating_axis_and_cache():
+    rng = np.random.default_rng(12)
+    for ka, kb in (("aabb", "triangle"), ("obb", "obb"), ("triangle", "triangle"), ("frustum", "aabb"),
+                   ("polyhedron", "triangle")):
+        a, _ = make(ka, rng, N)
+        b, _ = make(kb, rng, N)
+        over = isect.sat_overlap(a, b)
+        sep, kind, i, j = isect.sat_separating_axis(a, b)
+        assert (sep == ~over).all()
+        assert ((kind == isect.sat.AXIS_NONE) == over).all()
+        assert set(np.unique(kind)) <= {0, 1, 2, 3, 4}
+        assert kind.dtype == np.int8 and i.dtype == np.uint32 and j.dtype == np.uint32
+        assert (j[kind != isect.sat.AXIS_EDGES] == 0).all()
+        # temporal coherence: same answers as sat_overlap, hits counted on the second pass
+        cache = isect.sat_cache(len(over))
+        assert (isect.sat_overlap_cached(a, b, cache) == over).all()
+        assert (cache[:, 4] == 1).all() and (cache[:, 3] == 0).all()
+        assert ((cache[:, 0] == 0) == over).all()
+        assert (isect.sat_overlap_cached(a, b, cache) == over).all()
+        assert (cache[~over, 3] == 1).all() and (cache[over, 4] == 2).all()
+    # separated_on_axis: the coordinate axes between two boxes
+    b1 = gen_group("box", rng, 200, 7)
+    b2 = gen_group("box", rng, 200, 7)
+    A, B = isect.Aabbs(b1["lo"], b1["hi"]), isect.Aabbs(b2["lo"], b2["hi"])
+    for k in range(3):
+        axis = np.zeros(3)
+        axis[k] = 1.0
+        want = (b1["hi"][:, k] < b2["lo"][:, k]) | (b2["hi"][:, k] < b1["lo"][:, k])
+        assert (isect.sat_separated_on_axis(A, B, axis) == want).all()
+        assert (isect.sat_separated_on_axis(A, B, np.tile(axis * 4, (200, 1))) == want).all()
+    assert not isect.sat_separated_on_axis(A, B, [0.0, 0.0, 0.0]).any()
+    with pytest.raises(ValueError, match="axes"):
+        isect.sat_separated_on_axis(A, B, [0.0, np.nan, 0.0])
+    with pytest.raises(ValueError, match="cache"):
+        isect.sat_overlap_cached(A, B, isect.sat_cache(3))
+    with pytest.raises(ValueError, match="cache"):
+        isect.sat_overlap_cached(A, B, np.zeros((200, 5)))
+    bad = isect.sat_cache(200)
+    bad[7, 0] = 9
+    with pytest.raises(ValueError, match="cache: row 7"):
+        isect.sat_overlap_cached(A, B, bad)
+    assert (bad[:, 3:] == 0).all()  # untouched after the error
+    assert isect.batch_backend() in ("scalar", "avx2", "avx512")

@@ -120,7 +120,19 @@ from ._ray_triangle import (
     ray_triangle_watertight,
     ray_triangle_with_normal,
 )
-from ._sat import Aabbs, ConvexPolyhedron, Frusta, Obbs, Triangles, sat_overlap, sat_overlap_exact
+from ._sat import (
+    Aabbs,
+    ConvexPolyhedron,
+    Frusta,
+    Obbs,
+    Triangles,
+    sat_cache,
+    sat_overlap,
+    sat_overlap_cached,
+    sat_overlap_exact,
+    sat_separated_on_axis,
+    sat_separating_axis,
+)
 from ._sphere_box import (
     sphere_box_arvo,
     sphere_box_branchless,
@@ -154,6 +166,12 @@ from . import (  # noqa: E402  (the submodules mirroring the Rust paths)
 )
 
 import numpy as np
+
+
+def batch_backend() -> str:
+    """The SIMD instruction set of the library's batch kernels on this CPU: ``"scalar"``,
+    ``"avx2"`` or ``"avx512"`` (``isect::f32::batch::best_backend``, detected once)."""
+    return _isect.batch_backend()
 
 
 def triangle_is_degenerate(tris) -> np.ndarray:
@@ -249,5 +267,10 @@ __all__ = [
     "Frusta",
     "sat_overlap",
     "sat_overlap_exact",
+    "sat_separating_axis",
+    "sat_separated_on_axis",
+    "sat_overlap_cached",
+    "sat_cache",
+    "batch_backend",
 ]
 

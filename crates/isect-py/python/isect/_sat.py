@@ -12,7 +12,30 @@ from ._doc import BOOL, doc
 from ._prep import prep
 from ._types import ArrayLike, Bools
 
-__all__ = ["Aabbs", "Obbs", "Triangles", "ConvexPolyhedron", "Frusta", "sat_overlap", "sat_overlap_exact"]
+__all__ = [
+    "Aabbs",
+    "Obbs",
+    "Triangles",
+    "ConvexPolyhedron",
+    "Frusta",
+    "sat_overlap",
+    "sat_overlap_exact",
+    "sat_separating_axis",
+    "sat_separated_on_axis",
+    "sat_overlap_cached",
+    "sat_cache",
+    "AXIS_NONE",
+    "AXIS_FACE_A",
+    "AXIS_FACE_B",
+    "AXIS_EDGES",
+    "AXIS_EXTRA",
+]
+
+AXIS_NONE: int = _isect.SAT_AXIS_NONE
+AXIS_FACE_A: int = _isect.SAT_AXIS_FACE_A
+AXIS_FACE_B: int = _isect.SAT_AXIS_FACE_B
+AXIS_EDGES: int = _isect.SAT_AXIS_EDGES
+AXIS_EXTRA: int = _isect.SAT_AXIS_EXTRA
 
 
 class _Shape:
@@ -104,17 +127,19 @@ _SHAPES = (
 )
 
 
-def _native_args(a: _Shape, b: _Shape) -> Tuple[Any, Any, Any, Any]:
+def _native_args(a: _Shape, b: _Shape, **extra: Any) -> Tuple[Any, ...]:
+    """(a_kind, a_args, b_kind, b_args, *extra) with every array converted to one dtype."""
     for name, s in (("a", a), ("b", b)):
         if not isinstance(s, _Shape):
             raise ValueError(f"{name}: expected isect.Aabbs, Obbs, Triangles, ConvexPolyhedron or Frusta, got {type(s)}")
     named = [(f"a.{k}", v) for k, v in a._arrays()] + [(f"b.{k}", v) for k, v in b._arrays()]
+    named += list(extra.items())
     conv = dict(zip([k for k, _ in named], prep(*named)))
 
     def side(p: str, s: _Shape) -> Tuple[Any, ...]:
         return tuple(conv.get(f"{p}.{k}", v) for k, v in s._named.items())
 
-    return a.kind, side("a", a), b.kind, side("b", b)
+    return (a.kind, side("a", a), b.kind, side("b", b), *[conv[k] for k in extra])
 
 
 @doc("Overlap of two closed convex shapes by the separating axis test (RTR4 §22.2).", [_SHAPES], BOOL,
@@ -135,3 +160,51 @@ def sat_overlap(a: Any, b: Any) -> Bools:
      "``isect::{f32,f64}::query::sat::overlap_exact`` (through ``&dyn SatShape``)")
 def sat_overlap_exact(a: Any, b: Any) -> Bools:
     return _isect.sat_overlap(*_native_args(a, b), True)
+
+
+@doc("The first separating axis of the candidate set per pair (RTR4 §22.2).", [_SHAPES],
+     "separated : bool (N,)\n"
+     "kind : int8 (N,)\n"
+     "    ``isect.sat.AXIS_NONE`` (0: no axis separates, the shapes overlap or touch),\n"
+     "    ``AXIS_FACE_A`` (1: face normal ``i`` of ``a``), ``AXIS_FACE_B`` (2: face normal ``i``\n"
+     "    of ``b``), ``AXIS_EDGES`` (3: edge ``i`` of ``a`` x edge ``j`` of ``b``) or ``AXIS_EXTRA``\n"
+     "    (4: completion axis ``i``).\n"
+     "i, j : uint32 (N,)\n"
+     "    The axis' indices (``j`` only for AXIS_EDGES; 0 otherwise).",
+     "A returned axis certainly separates the exact sets (same rounding guarantee as\n"
+     "``sat_overlap``: ``separated == ~sat_overlap(a, b)``).",
+     "``isect::{f32,f64}::query::sat::separating_axis`` (through ``&dyn SatShape``)",
+     "Candidate order: face normals of ``a``, of ``b``, then edge x edge products, then the\n"
+     "completion axes.")
+def sat_separating_axis(a: Any, b: Any) -> Tuple[Bools, Any, Any, Any]:
+    return _isect.sat_separating_axis(*_native_args(a, b))
+
+
+@doc("Whether the given axis separates the projections of each pair (RTR4 §22.2).",
+     [_SHAPES, "axes : (N, 3)\n    Finite axes (any length; the zero axis separates nothing)."], BOOL,
+     "Exact decision for the given float axis: a float gap wider than the rounding bound is\n"
+     "certain, a narrower one is re-checked in rationals; touching is not separated.",
+     "``isect::{f32,f64}::query::sat::separated_on_axis`` (through ``&dyn SatShape``)")
+def sat_separated_on_axis(a: Any, b: Any, axes: ArrayLike) -> Bools:
+    return _isect.sat_separated_on_axis(*_native_args(a, b, axes=axes))
+
+
+def sat_cache(n: int) -> np.ndarray:
+    """An empty axis cache for :func:`sat_overlap_cached`: ``int64 (n, 5)`` rows
+    ``[kind, i, j, hits, misses]`` (kind codes as in :func:`sat_separating_axis`), the Python form of
+    ``isect::{f32,f64}::query::sat::SatCache`` (``last_axis``, ``hits``, ``misses``)."""
+    return np.zeros((int(n), 5), dtype=np.int64)
+
+
+@doc("SAT overlap with temporal coherence: each pair first tries the axis that separated it last time\n"
+     "(RTR4 §22.5).", [_SHAPES,
+                        "cache : int64 (N, 5), writable\n"
+                        "    One row per pair (``sat_cache(N)``): the last separating axis and the hit and\n"
+                        "    miss counters, updated in place (only when every row is valid). Pass the\n"
+                        "    pairs in the same order every frame."], BOOL,
+     "Always the same answer as ``sat_overlap`` (conservative; see there).",
+     "``isect::{f32,f64}::query::sat::overlap_cached`` (through ``&dyn SatShape``)")
+def sat_overlap_cached(a: Any, b: Any, cache: np.ndarray) -> Bools:
+    if not (isinstance(cache, np.ndarray) and cache.dtype == np.int64):
+        raise ValueError("cache: expected an int64 array of shape (N, 5) (isect.sat_cache(N))")
+    return _isect.sat_overlap_cached(*_native_args(a, b), cache)

@@ -4,13 +4,13 @@
 //! The Python layer describes each side as a kind and its arrays; the pairs run through
 //! `sat::overlap::<dyn SatShape, dyn SatShape>` so one body serves all 25 combinations.
 
-use super::dec::{v3, Aabbs, Frusta, Obbs, Tris};
+use super::dec::{v3, Aabbs, Frusta, Obbs, Points, Tris};
 use super::m::geom::{Aabb, ConvexPolyhedron, Frustum, Obb, Plane, Triangle};
 use super::m::query::sat as q;
 use super::m::query::sat::SatShape;
-use super::{col, depth_range, Obj, T};
-use crate::arrays::{opt_input, value_error, Cached, Decode, Input};
-use numpy::{PyReadonlyArrayDyn, PyUntypedArrayMethods};
+use super::{arr, col, depth_range, tuple, Obj, T};
+use crate::arrays::{decoded_len, map, opt_input, value_error, Cached, Decode, Input};
+use numpy::{PyReadonlyArrayDyn, PyReadwriteArrayDyn, PyUntypedArrayMethods};
 use pyo3::prelude::*;
 
 type Any<'py> = Bound<'py, PyAny>;
@@ -302,6 +302,179 @@ pub fn sat_overlap<'py>(
             q::overlap::<dyn SatShape, dyn SatShape>(x.shape(), y.shape())
         })
     }
+}
+
+/// Axis kind codes of [`sat_separating_axis`] and of the cache rows.
+pub const AXIS_NONE: i8 = 0;
+/// A face normal of the first shape (`i`).
+pub const AXIS_FACE_A: i8 = 1;
+/// A face normal of the second shape (`i`).
+pub const AXIS_FACE_B: i8 = 2;
+/// Edge `i` of the first × edge `j` of the second.
+pub const AXIS_EDGES: i8 = 3;
+/// Completion axis `i`.
+pub const AXIS_EXTRA: i8 = 4;
+
+/// `(kind, i, j)` of an axis.
+fn axis_code(a: Option<q::SatAxis>) -> (i8, u32, u32) {
+    match a {
+        None => (AXIS_NONE, 0, 0),
+        Some(q::SatAxis::FaceA(i)) => (AXIS_FACE_A, i, 0),
+        Some(q::SatAxis::FaceB(i)) => (AXIS_FACE_B, i, 0),
+        Some(q::SatAxis::Edges(i, j)) => (AXIS_EDGES, i, j),
+        Some(q::SatAxis::Extra(i)) => (AXIS_EXTRA, i, 0),
+    }
+}
+
+/// The axis of a code (`None` for an unknown kind or an index out of `u32`).
+fn axis_of(kind: i64, i: i64, j: i64) -> Option<Option<q::SatAxis>> {
+    let (i, j) = (u32::try_from(i).ok()?, u32::try_from(j).ok()?);
+    match kind {
+        0 => Some(None),
+        1 => Some(Some(q::SatAxis::FaceA(i))),
+        2 => Some(Some(q::SatAxis::FaceB(i))),
+        3 => Some(Some(q::SatAxis::Edges(i, j))),
+        4 => Some(Some(q::SatAxis::Extra(i))),
+        _ => None,
+    }
+}
+
+/// The first separating axis of the candidate set per row pair: `(separated, kind, i, j)`.
+pub fn sat_separating_axis<'py>(
+    py: Python<'py>,
+    a_kind: &Any<'py>,
+    a_args: &Any<'py>,
+    b_kind: &Any<'py>,
+    b_args: &Any<'py>,
+) -> Obj<'py> {
+    let (a, b) = (side(0, a_kind, a_args)?, side(1, b_kind, b_args)?);
+    let (pa, pb) = (poly_of(&a)?, poly_of(&b)?);
+    let d = (decoder(&a, pa.as_ref())?, decoder(&b, pb.as_ref())?);
+    let n = decoded_len(&d)?;
+    let (sep, kind, i, j) = py
+        .allow_threads(|| {
+            map::<_, (Vec<bool>, Vec<i8>, Vec<u32>, Vec<u32>)>(n, &d, |(x, y)| {
+                let ax = q::separating_axis::<dyn SatShape, dyn SatShape>(x.shape(), y.shape());
+                let (k, i, j) = axis_code(ax);
+                (ax.is_some(), k, i, j)
+            })
+        })
+        .map_err(value_error)?;
+    tuple(py, [arr(py, sep), arr(py, kind), arr(py, i), arr(py, j)])
+}
+
+/// Whether each given axis separates the row pair.
+pub fn sat_separated_on_axis<'py>(
+    py: Python<'py>,
+    a_kind: &Any<'py>,
+    a_args: &Any<'py>,
+    b_kind: &Any<'py>,
+    b_args: &Any<'py>,
+    axes: &Any<'py>,
+) -> Obj<'py> {
+    let (a, b) = (side(0, a_kind, a_args)?, side(1, b_kind, b_args)?);
+    let (pa, pb) = (poly_of(&a)?, poly_of(&b)?);
+    let axes = crate::arrays::input::<T>(axes, "axes")?;
+    let d = (
+        decoder(&a, pa.as_ref())?,
+        decoder(&b, pb.as_ref())?,
+        Points::new(&axes)?,
+    );
+    col(py, &d, |(x, y, l)| {
+        q::separated_on_axis::<dyn SatShape, dyn SatShape>(x.shape(), y.shape(), l)
+    })
+}
+
+/// The per-pair caches of [`sat_overlap_cached`]: an `int64 (N, 5)` array of rows
+/// `[kind, i, j, hits, misses]`.
+struct CacheRows<'a> {
+    data: &'a [i64],
+}
+
+impl Decode for CacheRows<'_> {
+    type Out = q::SatCache;
+    fn lens(&self, out: &mut Vec<(&'static str, usize)>) {
+        out.push(("cache", self.data.len() / 5));
+    }
+    fn get(&self, i: usize) -> (q::SatCache, bool) {
+        let r = self.data.get(5 * i..5 * i + 5).unwrap_or(&[-1, 0, 0, 0, 0]);
+        match axis_of(r[0], r[1], r[2]) {
+            Some(last_axis) if r[3] >= 0 && r[4] >= 0 => (
+                q::SatCache {
+                    last_axis,
+                    hits: r[3] as u64,
+                    misses: r[4] as u64,
+                },
+                true,
+            ),
+            _ => (q::SatCache::default(), false),
+        }
+    }
+    fn diagnose(&self, i: usize) -> Option<String> {
+        (!self.get(i).1).then(|| {
+            format!(
+                "cache: row {i} is not a cache row [kind 0..=4, i >= 0, j >= 0, hits >= 0, misses >= 0]: {:?}",
+                self.data.get(5 * i..5 * i + 5).unwrap_or(&[])
+            )
+        })
+    }
+}
+
+/// SAT overlap with temporal coherence: row `k` starts from the axis in `cache[k]` and
+/// writes back the axis the test found and its counters (only when every row was valid).
+pub fn sat_overlap_cached<'py>(
+    py: Python<'py>,
+    a_kind: &Any<'py>,
+    a_args: &Any<'py>,
+    b_kind: &Any<'py>,
+    b_args: &Any<'py>,
+    cache: &Any<'py>,
+) -> Obj<'py> {
+    let (a, b) = (side(0, a_kind, a_args)?, side(1, b_kind, b_args)?);
+    let (pa, pb) = (poly_of(&a)?, poly_of(&b)?);
+    let d = (decoder(&a, pa.as_ref())?, decoder(&b, pb.as_ref())?);
+    let n = decoded_len(&d)?;
+    let mut cache: PyReadwriteArrayDyn<'py, i64> = cache.extract().map_err(|_| {
+        value_error(
+            "cache: expected a writable int64 array of shape (N, 5) (isect.sat_cache(N))".into(),
+        )
+    })?;
+    if cache.shape() != [n, 5] {
+        return Err(value_error(format!(
+            "cache: expected shape ({n}, 5), one row per pair, got {:?}",
+            cache.shape()
+        )));
+    }
+    let new = {
+        let data = cache
+            .as_slice()
+            .map_err(|_| value_error("cache: array must be C-contiguous".into()))?;
+        let all = (&d, CacheRows { data });
+        let (hit, rows) = py
+            .allow_threads(|| {
+                map::<_, (Vec<bool>, Vec<[i64; 5]>)>(n, &all, |((x, y), mut c)| {
+                    let r = q::overlap_cached::<dyn SatShape, dyn SatShape>(
+                        x.shape(),
+                        y.shape(),
+                        &mut c,
+                    );
+                    let (k, i, j) = axis_code(c.last_axis);
+                    (
+                        r,
+                        [k as i64, i as i64, j as i64, c.hits as i64, c.misses as i64],
+                    )
+                })
+            })
+            .map_err(value_error)?;
+        (hit, rows)
+    };
+    let out = cache
+        .as_slice_mut()
+        .map_err(|_| value_error("cache: array must be C-contiguous".into()))?;
+    for (dst, src) in out.chunks_exact_mut(5).zip(&new.1) {
+        dst.copy_from_slice(src);
+    }
+    Ok(arr(py, new.0))
 }
 
 /// The first array among the arguments (for the dtype dispatch).
