@@ -297,7 +297,7 @@ macro_rules! twin_tests {
             use isect::$twin::{Real, Vec3};
 
             const EPS: f64 = Real::EPSILON as f64;
-            const ETA: f64 = (Real::MIN_POSITIVE * Real::EPSILON) as f64;
+            const ETA: f64 = Real::MIN_POSITIVE as f64;
 
             fn v3(a: [f64; 3]) -> Vec3 {
                 Vec3::new(a[0] as Real, a[1] as Real, a[2] as Real)

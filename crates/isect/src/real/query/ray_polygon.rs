@@ -31,8 +31,10 @@ use super::RayCast;
 use crate::exact::{orient2d, rational, sign_rational, Rational};
 
 const EPS: Real = Real::EPSILON;
-/// The smallest positive subnormal (bound on underflow errors).
-const ETA: Real = Real::MIN_POSITIVE * Real::EPSILON;
+/// Absolute term of the bounds covering underflow: an underflowing product errs by at most
+/// half the smallest subnormal; the smallest normal number is used instead (still negligible)
+/// so that the filters never compute with subnormals (slow microcode assists on x86).
+const ETA: Real = Real::MIN_POSITIVE;
 
 #[derive(Clone, Copy, PartialEq, Eq)]
 enum Rule {
@@ -51,7 +53,7 @@ enum Rule {
 /// **Bound on `t`:** with `P_D = |n|·|d|`, `P_N = |n|·|o| + |d_p|` (sums of absolute products),
 /// `D = n·d` exact and `ε = Real::EPSILON`: when `|D| > 2ε·P_D`,
 /// `|t̂ − t| ≤ (3ε·P_N + 2ε·|t|·P_D)/(|D| − 2ε·P_D) + ε·|t|` (plus underflow terms of a few
-/// subnormals); when the exact path decided, `t` is the rational value rounded. `t` is
+/// `Real::MIN_POSITIVE`); when the exact path decided, `t` is the rational value rounded. `t` is
 /// clamped to `[t_min, t_max]`.
 #[inline]
 pub fn crossings(ray: &Ray, poly: &Polygon) -> Option<RayHit> {

@@ -19,6 +19,7 @@
 
 use super::super::geom::{Ray, Triangle, TriangleHit};
 use super::super::{to_f64x3, Real, Vec3};
+use glam::Vec3Swizzles;
 use super::RayCast;
 use crate::exact::{orient3d, rational, sign_rational, triple_sign, Rational};
 
@@ -201,11 +202,11 @@ const EPS: Real = Real::EPSILON;
 const EDGE_K: Real = 64.0 * EPS;
 /// Bound factor of the sheared `T` and of `T − t_bound·det`.
 const T_K: Real = 512.0 * EPS;
-/// The smallest positive subnormal: the absolute error of an underflowing product is at most
-/// half of it.
-const ETA: Real = Real::MIN_POSITIVE * Real::EPSILON;
-/// Absolute (underflow) term of the `T` bound.
-const ETA_K: Real = 32.0 * ETA;
+/// Absolute (underflow) term of the `T` bound. An underflowing product errs by at most half
+/// the smallest subnormal; the bound uses the smallest *normal* number instead (far larger,
+/// still negligible) so that the filter itself never computes with subnormals, which cost a
+/// microcode assist of ~100 cycles on x86.
+const ETA_K: Real = 32.0 * Real::MIN_POSITIVE;
 /// The float filter is used only when `M_LO ≤ M ≤ M_HI` (`M` the largest translated
 /// coordinate): `2^-60 … 2^60` in `f32`, `2^-500 … 2^500` in `f64`. Inside, no edge function
 /// overflows and underflow errors are far below the bound; outside, exact predicates decide.
@@ -228,31 +229,48 @@ const UNDECIDED: i8 = 2;
 ///
 /// `kz` is the axis of the largest `|d|` component, `kx = kz + 1`, `ky = kz + 2` (mod 3),
 /// swapped when `d[kz] < 0` so the winding of the triangles is preserved; the shear is
-/// `Sx = d[kx]/d[kz]`, `Sy = d[ky]/d[kz]`, `Sz = 1/d[kz]`, which maps the ray to the `+z`
-/// axis. It also keeps the original origin and direction for the exact fallbacks, and which
-/// ends of `[t_min, t_max]` need a test.
+/// `Sz = 1/d[kz]`, `Sx = d[kx]·Sz`, `Sy = d[ky]·Sz` (one division), which maps the ray to the
+/// `+z` axis. [`watertight_pre`] dispatches once on the permutation to a kernel with static
+/// swizzles, which computes the sheared coordinates of the three vertices side by side (one
+/// SIMD lane per vertex). It also keeps the original
+/// origin and direction for the exact fallbacks, and which ends of `[t_min, t_max]` need a
+/// test.
 ///
-/// Degenerate rays (zero or non-finite direction or origin via `Ray::new_unchecked`, NaN interval
-/// ends, `t_min = +∞` or `t_max = −∞`) are accepted; every triangle then misses.
+/// Degenerate rays (zero or non-finite direction or origin via `Ray::new_unchecked`, NaN
+/// interval ends, `t_min = +∞` or `t_max = −∞`) are accepted; every triangle then misses.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct WatertightRay {
     origin: Vec3,
     dir: Vec3,
-    kx: usize,
-    ky: usize,
-    kz: usize,
-    sx: Real,
-    sy: Real,
-    sz: Real,
-    abs_sz: Real,
+    /// The axes `(kx, ky, kz)`, each `< 3`.
+    kx: u8,
+    ky: u8,
+    kz: u8,
+    /// `Sx`, `Sy`, `Sz`, splatted.
+    sx: Vec3,
+    sy: Vec3,
+    sz: Vec3,
+    /// `T_K·|Sz|`, and `T_K·|t_min| + ETA_K`, `T_K·|t_max| + ETA_K`: the `t` filter's
+    /// bound is `M²·(M·tk_sz + tk_lo) + ETA_K` (resp. `tk_hi`).
+    tk_sz: Real,
+    tk_lo: Real,
+    tk_hi: Real,
     t_min: Real,
     t_max: Real,
-    abs_t_min: Real,
-    abs_t_max: Real,
     check_lo: bool,
     check_hi: bool,
     empty: bool,
 }
+
+/// The six `(kx, ky, kz)`: `kz` dominant, `(kx, ky)` cyclic after it or swapped.
+const PERMS: [(usize, usize, usize); 6] = [
+    (1, 2, 0),
+    (2, 1, 0),
+    (2, 0, 1),
+    (0, 2, 1),
+    (0, 1, 2),
+    (1, 0, 2),
+];
 
 impl WatertightRay {
     /// Prepares a ray: dominant axis, winding swap and shear constants (see the type's doc).
@@ -271,31 +289,25 @@ impl WatertightRay {
         } else {
             2
         };
-        let (mut kx, mut ky) = match kz {
-            0 => (1, 2),
-            1 => (2, 0),
-            _ => (0, 1),
-        };
         let da = d.to_array();
         let dz = da[kz];
-        if dz < 0.0 {
-            core::mem::swap(&mut kx, &mut ky);
-        }
+        let perm = 2 * kz + usize::from(dz < 0.0);
+        let (kx, ky, _) = PERMS[perm];
         let sz = 1.0 / dz;
         Self {
             origin: ray.origin,
             dir: d,
-            kx,
-            ky,
-            kz,
-            sx: da[kx] / dz,
-            sy: da[ky] / dz,
-            sz,
-            abs_sz: sz.abs(),
+            kx: kx as u8,
+            ky: ky as u8,
+            kz: kz as u8,
+            sx: Vec3::splat(da[kx] * sz),
+            sy: Vec3::splat(da[ky] * sz),
+            sz: Vec3::splat(sz),
+            tk_sz: T_K * sz.abs(),
+            tk_lo: T_K * ray.t_min.abs() + ETA_K,
+            tk_hi: T_K * ray.t_max.abs() + ETA_K,
             t_min: ray.t_min,
             t_max: ray.t_max,
-            abs_t_min: ray.t_min.abs(),
-            abs_t_max: ray.t_max.abs(),
             check_lo: ray.t_min > Real::NEG_INFINITY,
             check_hi: ray.t_max < Real::INFINITY,
             empty: !(ray.t_min < Real::INFINITY)
@@ -303,6 +315,12 @@ impl WatertightRay {
                 || !ray.origin.is_finite()
                 || !d.is_finite(),
         }
+    }
+
+    /// The axes `(kx, ky, kz)` of the shear: `kz` is the dominant axis of the direction.
+    #[inline]
+    pub fn axes(&self) -> (usize, usize, usize) {
+        (self.kx as usize, self.ky as usize, self.kz as usize)
     }
 }
 
@@ -328,15 +346,16 @@ pub fn watertight(ray: &Ray, tri: &Triangle) -> Option<TriangleHit> {
 /// both (closed), and no ray passes between them.
 ///
 /// How the signs are made exact: the edge functions are computed in float (as the paper
-/// does) with the forward error bound `δ = 64·ε·M²` (`ε = Real::EPSILON`, `M` the largest
+/// does, at most 12 roundings per monomial) with the forward error bound `δ = 64·ε·M²`
+/// (`ε = Real::EPSILON`, `M` the largest
 /// `|coordinate|` of `v_i − o`; valid for `2^-60 ≤ M ≤ 2^60` in `f32`, `2^-500 … 2^500` in
 /// `f64`). A sign is taken from the float value when `|value| > δ`; otherwise (and outside
 /// that range) it comes from an exact predicate: Shewchuk's `orient3d` on `(o + d, vi, vj, o)`
 /// when `o + d` is exact in `f64`, else [`crate::exact::triple_sign`] (filtered, then
 /// rational). Likewise `t ≥ t_min` is the sign of `T − t_min·det`, taken from float when its
-/// value exceeds `512·ε·M²·(M/|d[kz]| + |t_min|) + 32·η·(M² + 1)` (`η` the smallest
-/// subnormal), else from `orient3d(v0, v1, v2, o)` (`t_min = 0`) or rational arithmetic; the
-/// same for `t_max`.
+/// value exceeds `512·ε·M²·(M/|d[kz]| + |t_min|) + 32·μ·(M² + 1)` (`μ = Real::MIN_POSITIVE`,
+/// covering underflow), else from `orient3d(v0, v1, v2, o)` (`t_min = 0`) or rational
+/// arithmetic; the same for `t_max`.
 ///
 /// Degenerate input: all three edge functions zero (the ray lies in the triangle's plane and
 /// crosses it, or a zero-area triangle is hit edge-on) is a miss, and `det = 0` is only
@@ -348,7 +367,7 @@ pub fn watertight(ray: &Ray, tri: &Triangle) -> Option<TriangleHit> {
 /// `ε = Real::EPSILON`. When every sign was decided by the float filter,
 /// `|û − u| ≤ δ·(1 + 3|u|)/(Δ − 3δ) + 2ε·|u|` (same for `v`) and
 /// `|t̂ − t| ≤ (δ_T + 3δ·|t|)/(Δ − 3δ) + 2ε·|t|` with
-/// `δ_T = 512·ε·M³/|d[kz]| + 32·η·(M² + 1)`, whenever `Δ > 3δ`. When any sign needed an
+/// `δ_T = 512·ε·M³/|d[kz]| + 32·μ·(M² + 1)`, whenever `Δ > 3δ`. When any sign needed an
 /// exact predicate, `(t, u, v)` are recomputed from the unsheared triple products in `f64`:
 /// the same bounds hold with `ε64 = f64::EPSILON` and `δ' = 32·ε64·|d[kz]|·M²`,
 /// `δ'_T = 32·ε64·M³`, `Δ' = |n·d|` in place of `ε, δ, δ_T, Δ`, plus `ε·|x|` for the final
@@ -364,31 +383,32 @@ pub fn watertight_pre(r: &WatertightRay, tri: &Triangle) -> Option<TriangleHit> 
     let a = tri.v0 - r.origin;
     let b = tri.v1 - r.origin;
     let c = tri.v2 - r.origin;
-    let m = a.abs().max(b.abs()).max(c.abs()).max_element();
-    let aa = a.to_array();
-    let ba = b.to_array();
-    let ca = c.to_array();
-    let (kx, ky, kz) = (r.kx, r.ky, r.kz);
-    let ax = aa[kx] - r.sx * aa[kz];
-    let ay = aa[ky] - r.sy * aa[kz];
-    let bx = ba[kx] - r.sx * ba[kz];
-    let by = ba[ky] - r.sy * ba[kz];
-    let cx = ca[kx] - r.sx * ca[kz];
-    let cy = ca[ky] - r.sy * ca[kz];
-    let u = cx * by - cy * bx;
-    let v = ax * cy - ay * cx;
-    let w = bx * ay - by * ax;
+    // Rows over the three vertices (structure of arrays): row k holds coordinate k; picked by
+    // index (no branch on the permutation, which varies from ray to ray).
+    let rows = [
+        Vec3::new(a.x, b.x, c.x),
+        Vec3::new(a.y, b.y, c.y),
+        Vec3::new(a.z, b.z, c.z),
+    ];
+    let (rx, ry, rz) = (rows[r.kx as usize], rows[r.ky as usize], rows[r.kz as usize]);
+    let m = rx.abs().max(ry.abs()).max(rz.abs()).max_element();
+    // Sheared x and y of the three vertices, `p[kx] − Sx·p[kz]` lane by lane.
+    let x = rx - r.sx * rz;
+    let y = ry - r.sy * rz;
+    // (U, V, W) = (Cx·By − Cy·Bx, Ax·Cy − Ay·Cx, Bx·Ay − By·Ax).
+    let uvw = x.zxy() * y.yzx() - y.zxy() * x.yzx();
     if !(m >= M_LO && m <= M_HI) {
         return watertight_slow(r, tri, [UNDECIDED; 3]);
     }
-    let err = EDGE_K * m * m;
-    let pos = (u > err) as u8 | ((v > err) as u8) << 1 | ((w > err) as u8) << 2;
-    let neg = (u < -err) as u8 | ((v < -err) as u8) << 1 | ((w < -err) as u8) << 2;
+    let m2 = m * m;
+    let err = EDGE_K * m2;
+    let pos = uvw.cmpgt(Vec3::splat(err)).bitmask();
+    let neg = uvw.cmplt(Vec3::splat(-err)).bitmask();
     if pos != 0 && neg != 0 {
         return None;
     }
     if pos != 7 && neg != 7 {
-        let sign = |bit: u8| -> i8 {
+        let sign = |bit: u32| -> i8 {
             if pos & bit != 0 {
                 1
             } else if neg & bit != 0 {
@@ -400,14 +420,14 @@ pub fn watertight_pre(r: &WatertightRay, tri: &Triangle) -> Option<TriangleHit> 
         return watertight_slow(r, tri, [sign(1), sign(2), sign(4)]);
     }
     let sigma: Real = if pos == 7 { 1.0 } else { -1.0 };
-    let det = u + v + w;
-    let t_num = u * (r.sz * aa[kz]) + v * (r.sz * ba[kz]) + w * (r.sz * ca[kz]);
+    let det = uvw.element_sum();
+    let t_num = (uvw * (r.sz * rz)).element_sum();
     if r.check_lo || r.check_hi {
-        let eb = T_K * m * m;
-        let ec = eb * (r.abs_sz * m) + ETA_K * (m * m + 1.0);
+        // The bound 512·ε·M²·(M·|Sz| + |t_bound|) + 32·μ·(M² + 1), regrouped.
+        let msz = m * r.tk_sz;
         if r.check_lo {
             let x = (t_num - r.t_min * det) * sigma;
-            let ex = ec + eb * r.abs_t_min;
+            let ex = m2 * (msz + r.tk_lo) + ETA_K;
             let xa = x.abs();
             if xa > ex && xa < Real::INFINITY {
                 if x < 0.0 {
@@ -419,7 +439,7 @@ pub fn watertight_pre(r: &WatertightRay, tri: &Triangle) -> Option<TriangleHit> 
         }
         if r.check_hi {
             let y = (r.t_max * det - t_num) * sigma;
-            let ey = ec + eb * r.abs_t_max;
+            let ey = m2 * (msz + r.tk_hi) + ETA_K;
             let ya = y.abs();
             if ya > ey && ya < Real::INFINITY {
                 if y < 0.0 {
@@ -435,13 +455,13 @@ pub fn watertight_pre(r: &WatertightRay, tri: &Triangle) -> Option<TriangleHit> 
     if !(t.abs() < Real::INFINITY) {
         return Some(outputs_slow(r, tri));
     }
-    let hu = (v * f).min(1.0);
-    let hv = (w * f).min(1.0 - hu);
-    Some(TriangleHit {
-        t: t.max(r.t_min).min(r.t_max),
-        u: hu,
-        v: hv,
-    })
+    // Clamps written as selects (the values are not NaN here): plain min/max instructions.
+    let bary = uvw * f;
+    let hu = if bary.y > 1.0 { 1.0 } else { bary.y };
+    let hv = if bary.z > 1.0 - hu { 1.0 - hu } else { bary.z };
+    let t = if t < r.t_min { r.t_min } else { t };
+    let t = if t > r.t_max { r.t_max } else { t };
+    Some(TriangleHit { t, u: hu, v: hv })
 }
 
 /// The exact path of [`watertight_pre`]: `known` holds the edge signs the float filter
