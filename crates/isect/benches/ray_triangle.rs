@@ -47,7 +47,10 @@ macro_rules! family {
                 rate,
                 |rng| {
                     let tri = Triangle::new(p(rng, 1.0), p(rng, 1.0), p(rng, 1.0)).unwrap();
-                    let (l, m) = (rng.gen_range(-0.6..1.3) as Real, rng.gen_range(-0.6..1.3) as Real);
+                    let (l, m) = (
+                        rng.gen_range(-0.6..1.3) as Real,
+                        rng.gen_range(-0.6..1.3) as Real,
+                    );
                     let target = tri.v0 + (tri.v1 - tri.v0) * l + (tri.v2 - tri.v0) * m;
                     let o = p(rng, 3.0);
                     let ray = Ray::new(o, target - o).unwrap_or(Ray::new(o, Vec3::X).unwrap());
@@ -55,17 +58,30 @@ macro_rules! family {
                 },
                 |(ray, tri)| watertight(ray, tri).is_some(),
             );
-            let pre_tris: Vec<PrecomputedTriangle> =
-                cases.iter().map(|(_, t)| PrecomputedTriangle::new(t)).collect();
-            let pre_rays: Vec<WatertightRay> = cases.iter().map(|(r, _)| WatertightRay::new(r)).collect();
+            let pre_tris: Vec<PrecomputedTriangle> = cases
+                .iter()
+                .map(|(_, t)| PrecomputedTriangle::new(t))
+                .collect();
+            let pre_rays: Vec<WatertightRay> =
+                cases.iter().map(|(r, _)| WatertightRay::new(r)).collect();
             let n = cases.len();
             let count = |hits: usize| black_box(hits);
             {
                 report(family, "moller_trumbore", rate, n, || {
-                    count(cases.iter().filter(|(r, t)| moller_trumbore(black_box(r), t).is_some()).count())
+                    count(
+                        cases
+                            .iter()
+                            .filter(|(r, t)| moller_trumbore(black_box(r), t).is_some())
+                            .count(),
+                    )
                 });
                 report(family, "moller_trumbore_culling", rate, n, || {
-                    count(cases.iter().filter(|(r, t)| moller_trumbore_culling(black_box(r), t).is_some()).count())
+                    count(
+                        cases
+                            .iter()
+                            .filter(|(r, t)| moller_trumbore_culling(black_box(r), t).is_some())
+                            .count(),
+                    )
                 });
                 report(family, "with_normal", rate, n, || {
                     count(
@@ -78,7 +94,12 @@ macro_rules! family {
                 });
             }
             report(family, "watertight", rate, n, || {
-                count(cases.iter().filter(|(r, t)| watertight(black_box(r), t).is_some()).count())
+                count(
+                    cases
+                        .iter()
+                        .filter(|(r, t)| watertight(black_box(r), t).is_some())
+                        .count(),
+                )
             });
             report(family, "watertight_pre", rate, n, || {
                 count(

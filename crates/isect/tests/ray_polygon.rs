@@ -45,7 +45,17 @@ fn outline(kind: u8, n: usize, r: f64, phase: f64, jitter: &[f64]) -> Vec<[f64; 
         0 => (0..n).map(|k| on_circle(k, n, r)).collect(),
         // Concave star: alternating radii.
         1 => (0..2 * n)
-            .map(|k| on_circle(k, 2 * n, if k % 2 == 0 { r } else { r * (0.3 + 0.4 * jitter[k % jitter.len()]) }))
+            .map(|k| {
+                on_circle(
+                    k,
+                    2 * n,
+                    if k % 2 == 0 {
+                        r
+                    } else {
+                        r * (0.3 + 0.4 * jitter[k % jitter.len()])
+                    },
+                )
+            })
             .collect(),
         // Self-intersecting star polygon {n/2} (pentagram for n = 5), n odd.
         2 => {
@@ -74,7 +84,13 @@ fn embed_axis(p: [f64; 2], k: usize, c: f64) -> [f64; 3] {
 /// Grid vertices in an axis-aligned plane: the stored plane is exact, so rays through
 /// vertices and edges hit the boundary exactly.
 fn grid_case(coarse: bool) -> impl Strategy<Value = Case> {
-    let c1 = move || if coarse { gen::coarse().boxed() } else { gen::grid().boxed() };
+    let c1 = move || {
+        if coarse {
+            gen::coarse().boxed()
+        } else {
+            gen::grid().boxed()
+        }
+    };
     (
         prop::collection::vec([c1(), c1()], 3..8),
         0usize..3,
@@ -112,7 +128,11 @@ fn grid_case(coarse: bool) -> impl Strategy<Value = Case> {
                         }
                     }
                     // A dyadic approximation of the centroid keeps the direction exact.
-                    [(s[0] / n as f64 * 8.0).round() / 8.0, (s[1] / n as f64 * 8.0).round() / 8.0, (s[2] / n as f64 * 8.0).round() / 8.0]
+                    [
+                        (s[0] / n as f64 * 8.0).round() / 8.0,
+                        (s[1] / n as f64 * 8.0).round() / 8.0,
+                        (s[2] / n as f64 * 8.0).round() / 8.0,
+                    ]
                 }
                 _ => [o[0] + dfree[0], o[1] + dfree[1], o[2] + dfree[2]],
             };
@@ -121,7 +141,14 @@ fn grid_case(coarse: bool) -> impl Strategy<Value = Case> {
                 d = [0.25, 0.5, 1.0];
             }
             let (lo, hi) = interval(ik, a, b);
-            Case { o, d, verts, plane: Some((normal, dp)), lo, hi }
+            Case {
+                o,
+                d,
+                verts,
+                plane: Some((normal, dp)),
+                lo,
+                hi,
+            }
         })
 }
 
@@ -137,78 +164,133 @@ fn random_case() -> impl Strategy<Value = Case> {
         gen::direction(),
         gen::vec3_random(),
         0u8..4,
-        (gen::vec3_random(), gen::direction(), 0usize..7, 0.0f64..1.0, any::<u8>(), gen::random(), gen::random()),
+        (
+            gen::vec3_random(),
+            gen::direction(),
+            0usize..7,
+            0.0f64..1.0,
+            any::<u8>(),
+            gen::random(),
+            gen::random(),
+        ),
     )
-        .prop_map(|(kind, n, r, phase, jitter, nrm, center, axis_mode, (o, dfree, aim, lam, ik, a, b))| {
-            let pts = outline(kind, n, r, phase * 6.0, &jitter);
-            // The frame: an axis-aligned plane (exact) or a random one.
-            let (u, w, nn) = if axis_mode == 0 {
-                let k = (kind as usize / 4) % 3;
-                let mut u = [0.0; 3];
-                let mut w = [0.0; 3];
-                let mut nn = [0.0; 3];
-                u[(k + 1) % 3] = 1.0;
-                w[(k + 2) % 3] = 1.0;
-                nn[k] = 1.0;
-                (u, w, nn)
-            } else {
-                let len = (nrm[0] * nrm[0] + nrm[1] * nrm[1] + nrm[2] * nrm[2]).sqrt();
-                let nn = [nrm[0] / len, nrm[1] / len, nrm[2] / len];
-                let helper = if nn[0].abs() < 0.9 { [1.0, 0.0, 0.0] } else { [0.0, 1.0, 0.0] };
-                let cr = |a: [f64; 3], b: [f64; 3]| {
-                    [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
+        .prop_map(
+            |(
+                kind,
+                n,
+                r,
+                phase,
+                jitter,
+                nrm,
+                center,
+                axis_mode,
+                (o, dfree, aim, lam, ik, a, b),
+            )| {
+                let pts = outline(kind, n, r, phase * 6.0, &jitter);
+                // The frame: an axis-aligned plane (exact) or a random one.
+                let (u, w, nn) = if axis_mode == 0 {
+                    let k = (kind as usize / 4) % 3;
+                    let mut u = [0.0; 3];
+                    let mut w = [0.0; 3];
+                    let mut nn = [0.0; 3];
+                    u[(k + 1) % 3] = 1.0;
+                    w[(k + 2) % 3] = 1.0;
+                    nn[k] = 1.0;
+                    (u, w, nn)
+                } else {
+                    let len = (nrm[0] * nrm[0] + nrm[1] * nrm[1] + nrm[2] * nrm[2]).sqrt();
+                    let nn = [nrm[0] / len, nrm[1] / len, nrm[2] / len];
+                    let helper = if nn[0].abs() < 0.9 {
+                        [1.0, 0.0, 0.0]
+                    } else {
+                        [0.0, 1.0, 0.0]
+                    };
+                    let cr = |a: [f64; 3], b: [f64; 3]| {
+                        [
+                            a[1] * b[2] - a[2] * b[1],
+                            a[2] * b[0] - a[0] * b[2],
+                            a[0] * b[1] - a[1] * b[0],
+                        ]
+                    };
+                    let mut u = cr(nn, helper);
+                    let lu = (u[0] * u[0] + u[1] * u[1] + u[2] * u[2]).sqrt();
+                    u = [u[0] / lu, u[1] / lu, u[2] / lu];
+                    (u, cr(nn, u), nn)
                 };
-                let mut u = cr(nn, helper);
-                let lu = (u[0] * u[0] + u[1] * u[1] + u[2] * u[2]).sqrt();
-                u = [u[0] / lu, u[1] / lu, u[2] / lu];
-                (u, cr(nn, u), nn)
-            };
-            let emb = |p: [f64; 2]| -> [f64; 3] {
-                let mut x = [0.0; 3];
-                for i in 0..3 {
-                    x[i] = (center[i] + p[0] * u[i] + p[1] * w[i]) as f32 as f64;
+                let emb = |p: [f64; 2]| -> [f64; 3] {
+                    let mut x = [0.0; 3];
+                    for i in 0..3 {
+                        x[i] = (center[i] + p[0] * u[i] + p[1] * w[i]) as f32 as f64;
+                    }
+                    x
+                };
+                let verts: Vec<[f64; 3]> = pts.iter().map(|&p| emb(p)).collect();
+                let m = verts.len();
+                let target = match aim {
+                    0 => verts[0],
+                    1 | 2 => {
+                        let (p, q) = (verts[aim % m], verts[(aim + 1) % m]);
+                        let l = if aim == 1 { 0.5 } else { lam };
+                        [
+                            p[0] + l * (q[0] - p[0]),
+                            p[1] + l * (q[1] - p[1]),
+                            p[2] + l * (q[2] - p[2]),
+                        ]
+                    }
+                    3 | 4 => emb([0.0, 0.0]),
+                    5 => emb([(lam - 0.5) * 2.0 * r, (jitter[3] - 0.5) * 2.0 * r]),
+                    _ => [o[0] + dfree[0], o[1] + dfree[1], o[2] + dfree[2]],
+                };
+                let mut d = [
+                    (target[0] - o[0]) as f32 as f64,
+                    (target[1] - o[1]) as f32 as f64,
+                    (target[2] - o[2]) as f32 as f64,
+                ];
+                if d == [0.0; 3] {
+                    d = [0.25, 0.5, 1.0];
                 }
-                x
-            };
-            let verts: Vec<[f64; 3]> = pts.iter().map(|&p| emb(p)).collect();
-            let m = verts.len();
-            let target = match aim {
-                0 => verts[0],
-                1 | 2 => {
-                    let (p, q) = (verts[aim % m], verts[(aim + 1) % m]);
-                    let l = if aim == 1 { 0.5 } else { lam };
-                    [p[0] + l * (q[0] - p[0]), p[1] + l * (q[1] - p[1]), p[2] + l * (q[2] - p[2])]
+                let (lo, hi) = interval(ik, a, b);
+                let plane = if axis_mode == 0 {
+                    let k = nn.iter().position(|&x| x == 1.0).unwrap();
+                    Some((nn, -verts[0][k]))
+                } else {
+                    None
+                };
+                Case {
+                    o,
+                    d,
+                    verts,
+                    plane,
+                    lo,
+                    hi,
                 }
-                3 | 4 => emb([0.0, 0.0]),
-                5 => emb([(lam - 0.5) * 2.0 * r, (jitter[3] - 0.5) * 2.0 * r]),
-                _ => [o[0] + dfree[0], o[1] + dfree[1], o[2] + dfree[2]],
-            };
-            let mut d = [
-                (target[0] - o[0]) as f32 as f64,
-                (target[1] - o[1]) as f32 as f64,
-                (target[2] - o[2]) as f32 as f64,
-            ];
-            if d == [0.0; 3] {
-                d = [0.25, 0.5, 1.0];
-            }
-            let (lo, hi) = interval(ik, a, b);
-            let plane = if axis_mode == 0 {
-                let k = nn.iter().position(|&x| x == 1.0).unwrap();
-                Some((nn, -verts[0][k]))
-            } else {
-                None
-            };
-            Case { o, d, verts, plane, lo, hi }
-        })
+            },
+        )
 }
 
 fn pip_case() -> impl Strategy<Value = ([f64; 2], Vec<[f64; 2]>)> {
     prop_oneof![
-        ([gen::grid(), gen::grid()], prop::collection::vec([gen::grid(), gen::grid()], 0..9)),
-        ([gen::coarse(), gen::coarse()], prop::collection::vec([gen::coarse(), gen::coarse()], 0..9)),
-        ([gen::random(), gen::random()], prop::collection::vec([gen::random(), gen::random()], 0..9)),
-        (any::<u8>(), 3usize..8, 0.5f64..3.0, 0.0f64..6.0, prop::collection::vec(0.0f64..1.0, 16), 0usize..4).prop_map(
-            |(kind, n, r, ph, j, aim)| {
+        (
+            [gen::grid(), gen::grid()],
+            prop::collection::vec([gen::grid(), gen::grid()], 0..9)
+        ),
+        (
+            [gen::coarse(), gen::coarse()],
+            prop::collection::vec([gen::coarse(), gen::coarse()], 0..9)
+        ),
+        (
+            [gen::random(), gen::random()],
+            prop::collection::vec([gen::random(), gen::random()], 0..9)
+        ),
+        (
+            any::<u8>(),
+            3usize..8,
+            0.5f64..3.0,
+            0.0f64..6.0,
+            prop::collection::vec(0.0f64..1.0, 16),
+            0usize..4
+        )
+            .prop_map(|(kind, n, r, ph, j, aim)| {
                 let pts: Vec<[f64; 2]> = outline(kind, n, r, ph, &j)
                     .iter()
                     .map(|p| [p[0] as f32 as f64, p[1] as f32 as f64])
@@ -216,15 +298,17 @@ fn pip_case() -> impl Strategy<Value = ([f64; 2], Vec<[f64; 2]>)> {
                 let p = match aim {
                     0 => [0.0, 0.0],
                     1 => pts[0],
-                    2 => [(j[0] - 0.5) as f32 as f64 * 4.0, (j[1] - 0.5) as f32 as f64 * 4.0],
+                    2 => [
+                        (j[0] - 0.5) as f32 as f64 * 4.0,
+                        (j[1] - 0.5) as f32 as f64 * 4.0,
+                    ],
                     _ => [
                         (pts[0][0] * 0.5 + pts[1][0] * 0.5) as f32 as f64,
                         (pts[0][1] * 0.5 + pts[1][1] * 0.5) as f32 as f64,
                     ],
                 };
                 (p, pts)
-            }
-        ),
+            }),
     ]
 }
 
@@ -516,7 +600,11 @@ fn coverage_report() {
     use proptest::strategy::ValueTree;
     use proptest::test_runner::TestRunner;
     let mut runner = TestRunner::deterministic();
-    for (name, strat) in [("grid", grid_case(false).boxed()), ("coarse", grid_case(true).boxed()), ("random", random_case().boxed())] {
+    for (name, strat) in [
+        ("grid", grid_case(false).boxed()),
+        ("coarse", grid_case(true).boxed()),
+        ("random", random_case().boxed()),
+    ] {
         let (mut n, mut hits, mut boundary, mut differ) = (0, 0, 0, 0);
         for _ in 0..3000 {
             let c = strat.new_tree(&mut runner).unwrap().current();
@@ -525,8 +613,26 @@ fn coverage_report() {
                 None => continue,
             };
             n += 1;
-            let eo = rp::ray_polygon(c.o, c.d, &c.verts, normal, dp, c.lo, c.hi, rp::Rule::EvenOdd);
-            let nz = rp::ray_polygon(c.o, c.d, &c.verts, normal, dp, c.lo, c.hi, rp::Rule::NonZero);
+            let eo = rp::ray_polygon(
+                c.o,
+                c.d,
+                &c.verts,
+                normal,
+                dp,
+                c.lo,
+                c.hi,
+                rp::Rule::EvenOdd,
+            );
+            let nz = rp::ray_polygon(
+                c.o,
+                c.d,
+                &c.verts,
+                normal,
+                dp,
+                c.lo,
+                c.hi,
+                rp::Rule::NonZero,
+            );
             if eo.is_some() != nz.is_some() {
                 differ += 1;
             }

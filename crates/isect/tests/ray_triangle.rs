@@ -76,8 +76,20 @@ fn interval(k: u8, a: f64, b: f64) -> (Option<f64>, Option<f64>) {
 }
 
 fn grid_case(coarse: bool) -> impl Strategy<Value = Case> {
-    let v = move || if coarse { gen::vec3_coarse().boxed() } else { gen::vec3_grid().boxed() };
-    let tval = move || if coarse { gen::coarse().boxed() } else { gen::grid().boxed() };
+    let v = move || {
+        if coarse {
+            gen::vec3_coarse().boxed()
+        } else {
+            gen::vec3_grid().boxed()
+        }
+    };
+    let tval = move || {
+        if coarse {
+            gen::coarse().boxed()
+        } else {
+            gen::grid().boxed()
+        }
+    };
     (
         v(),
         v(),
@@ -157,7 +169,13 @@ fn to_q3(v: [f64; 3]) -> Q3 {
 /// Value and permanent of the triple product `x · (y × z)`.
 fn triple(x: &Q3, y: &Q3, z: &Q3) -> (Q, f64) {
     let value = dot(x, &cross(y, z));
-    let a = |v: &Q3| [to_f64(&abs(&v[0])), to_f64(&abs(&v[1])), to_f64(&abs(&v[2]))];
+    let a = |v: &Q3| {
+        [
+            to_f64(&abs(&v[0])),
+            to_f64(&abs(&v[1])),
+            to_f64(&abs(&v[2])),
+        ]
+    };
     let (x, y, z) = (a(x), a(y), a(z));
     let perm = x[0] * (y[1] * z[2] + y[2] * z[1])
         + x[1] * (y[2] * z[0] + y[0] * z[2])
@@ -322,7 +340,7 @@ macro_rules! twin_tests {
                 let want = [to_f64(&exact.0), to_f64(&exact.1), to_f64(&exact.2)];
                 for k in 0..3 {
                     let err = (got[k] - want[k]).abs();
-                    if !(err <= b[k]) {
+                    if err > b[k] || err.is_nan() {
                         return Err(format!(
                             "component {k}: got {} want {} err {err:e} bound {:e}",
                             got[k], want[k], b[k]

@@ -34,7 +34,11 @@ impl Mesh {
             let v = self.v[k as usize];
             Vec3::new(v[0], v[1], v[2])
         };
-        Triangle { v0: p(a), v1: p(b), v2: p(c) }
+        Triangle {
+            v0: p(a),
+            v1: p(b),
+            v2: p(c),
+        }
     }
 
     /// Closed and consistently oriented: every directed edge once, and its reverse once.
@@ -45,7 +49,9 @@ impl Mesh {
                 *directed.entry((t[k], t[(k + 1) % 3])).or_default() += 1;
             }
         }
-        directed.iter().all(|(&(a, b), &n)| n == 1 && directed.get(&(b, a)) == Some(&1))
+        directed
+            .iter()
+            .all(|(&(a, b), &n)| n == 1 && directed.get(&(b, a)) == Some(&1))
     }
 
     fn edges(&self) -> Vec<[u32; 2]> {
@@ -78,10 +84,26 @@ fn icosphere(level: u32) -> Mesh {
         [-g, 0.0, 1.0],
     ];
     let mut f: Vec<[u32; 3]> = vec![
-        [0, 11, 5], [0, 5, 1], [0, 1, 7], [0, 7, 10], [0, 10, 11],
-        [1, 5, 9], [5, 11, 4], [11, 10, 2], [10, 7, 6], [7, 1, 8],
-        [3, 9, 4], [3, 4, 2], [3, 2, 6], [3, 6, 8], [3, 8, 9],
-        [4, 9, 5], [2, 4, 11], [6, 2, 10], [8, 6, 7], [9, 8, 1],
+        [0, 11, 5],
+        [0, 5, 1],
+        [0, 1, 7],
+        [0, 7, 10],
+        [0, 10, 11],
+        [1, 5, 9],
+        [5, 11, 4],
+        [11, 10, 2],
+        [10, 7, 6],
+        [7, 1, 8],
+        [3, 9, 4],
+        [3, 4, 2],
+        [3, 2, 6],
+        [3, 6, 8],
+        [3, 8, 9],
+        [4, 9, 5],
+        [2, 4, 11],
+        [6, 2, 10],
+        [8, 6, 7],
+        [9, 8, 1],
     ];
     for _ in 0..level {
         let mut mid: HashMap<(u32, u32), u32> = HashMap::new();
@@ -92,7 +114,11 @@ fn icosphere(level: u32) -> Mesh {
                 let (a, b) = (t[k].min(t[(k + 1) % 3]), t[k].max(t[(k + 1) % 3]));
                 m[k] = *mid.entry((a, b)).or_insert_with(|| {
                     let (p, q) = (v[a as usize], v[b as usize]);
-                    v.push([(p[0] + q[0]) / 2.0, (p[1] + q[1]) / 2.0, (p[2] + q[2]) / 2.0]);
+                    v.push([
+                        (p[0] + q[0]) / 2.0,
+                        (p[1] + q[1]) / 2.0,
+                        (p[2] + q[2]) / 2.0,
+                    ]);
                     (v.len() - 1) as u32
                 });
             }
@@ -111,7 +137,11 @@ fn icosphere(level: u32) -> Mesh {
             [0, 1, 2].map(|k| ((p[k] / l * s).round() / s) as f32)
         })
         .collect();
-    Mesh { name: format!("icosphere({level})"), v, f }
+    Mesh {
+        name: format!("icosphere({level})"),
+        v,
+        f,
+    }
 }
 
 /// A tiny OBJ reader: `v x y z` and `f a b c ...` (indices may be `a/b/c`, negative, or
@@ -144,7 +174,11 @@ fn load_obj(path: &std::path::Path) -> Option<Mesh> {
             _ => {}
         }
     }
-    Some(Mesh { name: path.file_name()?.to_string_lossy().into(), v, f })
+    Some(Mesh {
+        name: path.file_name()?.to_string_lossy().into(),
+        v,
+        f,
+    })
 }
 
 /// A tiny PLY reader: ascii or binary little-endian, vertex `float` properties (x, y, z
@@ -186,7 +220,11 @@ fn load_ply(path: &std::path::Path) -> Option<Mesh> {
             let n = *data.get(pos)? as usize;
             pos += 1;
             let idx: Vec<u32> = (0..n)
-                .map(|k| Some(u32::from_le_bytes(data.get(pos + 4 * k..pos + 4 * k + 4)?.try_into().ok()?)))
+                .map(|k| {
+                    Some(u32::from_le_bytes(
+                        data.get(pos + 4 * k..pos + 4 * k + 4)?.try_into().ok()?,
+                    ))
+                })
                 .collect::<Option<_>>()?;
             pos += 4 * n;
             for k in 1..n.saturating_sub(1) {
@@ -196,11 +234,20 @@ fn load_ply(path: &std::path::Path) -> Option<Mesh> {
     } else {
         let mut lines = std::str::from_utf8(&data[end..]).ok()?.lines();
         for _ in 0..nv {
-            let c: Vec<f32> = lines.next()?.split_whitespace().take(3).filter_map(|s| s.parse().ok()).collect();
+            let c: Vec<f32> = lines
+                .next()?
+                .split_whitespace()
+                .take(3)
+                .filter_map(|s| s.parse().ok())
+                .collect();
             v.push([*c.first()?, *c.get(1)?, *c.get(2)?]);
         }
         for _ in 0..nf {
-            let c: Vec<u32> = lines.next()?.split_whitespace().filter_map(|s| s.parse().ok()).collect();
+            let c: Vec<u32> = lines
+                .next()?
+                .split_whitespace()
+                .filter_map(|s| s.parse().ok())
+                .collect();
             let n = *c.first()? as usize;
             for k in 1..n.saturating_sub(1) {
                 f.push([*c.get(1)?, *c.get(1 + k)?, *c.get(2 + k)?]);
@@ -210,7 +257,11 @@ fn load_ply(path: &std::path::Path) -> Option<Mesh> {
     if f.iter().any(|t| t.iter().any(|&i| i as usize >= v.len())) {
         return None;
     }
-    Some(Mesh { name: path.file_name()?.to_string_lossy().into(), v, f })
+    Some(Mesh {
+        name: path.file_name()?.to_string_lossy().into(),
+        v,
+        f,
+    })
 }
 
 /// Direction buckets around one origin: six cube faces, `g × g` cells each, in CSR form.
@@ -277,7 +328,7 @@ impl Buckets {
                 let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
                 for x in &poly {
                     let z = s * x[k];
-                    if !(z > 0.0) {
+                    if z <= 0.0 || z.is_nan() {
                         // Touches the origin's plane: the footprint can reach the whole face.
                         lo = [-1.0, -1.0];
                         hi = [1.0, 1.0];
@@ -307,13 +358,23 @@ impl Buckets {
         for c in 0..ncell {
             start[c + 1] += start[c];
         }
-        Buckets { g, start, tris: pairs.into_iter().map(|(_, t)| t).collect() }
+        Buckets {
+            g,
+            start,
+            tris: pairs.into_iter().map(|(_, t)| t).collect(),
+        }
     }
 
     /// The triangles a ray from the origin with direction `d` can hit.
     fn candidates(&self, d: [f32; 3]) -> &[u32] {
         let a = d.map(|x| (x as f64).abs());
-        let k = if a[0] >= a[1] && a[0] >= a[2] { 0 } else if a[1] >= a[2] { 1 } else { 2 };
+        let k = if a[0] >= a[1] && a[0] >= a[2] {
+            0
+        } else if a[1] >= a[2] {
+            1
+        } else {
+            2
+        };
         let face = 2 * k + usize::from(d[k] < 0.0);
         let (i, j) = face_axes(k);
         let (u, w) = (d[i] as f64 / a[k], d[j] as f64 / a[k]);
@@ -339,7 +400,11 @@ fn hits_brute(mesh: &Mesh, o: Vec3, d: Vec3) -> Option<usize> {
 
 fn random_dir(rng: &mut impl Rng) -> [f32; 3] {
     loop {
-        let d: [f32; 3] = [rng.gen_range(-1.0..1.0), rng.gen_range(-1.0..1.0), rng.gen_range(-1.0..1.0)];
+        let d: [f32; 3] = [
+            rng.gen_range(-1.0..1.0),
+            rng.gen_range(-1.0..1.0),
+            rng.gen_range(-1.0..1.0),
+        ];
         let l = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
         if l > 0.01 && l <= 1.0 {
             return d;
@@ -442,11 +507,17 @@ fn shoot(mesh: &Mesh, origins: &[[f32; 3]], n_rays: usize, rng: &mut impl Rng) -
             let ray = Ray::new(ov, dv).unwrap();
             let wr = WatertightRay::new(&ray);
             let cands = buckets.candidates(d);
-            if !cands.iter().any(|&t| watertight_pre(&wr, &mesh.tri(t as usize)).is_some()) {
+            if !cands
+                .iter()
+                .any(|&t| watertight_pre(&wr, &mesh.tri(t as usize)).is_some())
+            {
                 tally.wt_miss += 1;
                 eprintln!("{}: watertight leak: origin {o:?} dir {d:?}", mesh.name);
             }
-            if !cands.iter().any(|&t| moller_trumbore(&ray, &mesh.tri(t as usize)).is_some()) {
+            if !cands
+                .iter()
+                .any(|&t| moller_trumbore(&ray, &mesh.tri(t as usize)).is_some())
+            {
                 tally.mt_miss += 1;
             }
         }
@@ -495,12 +566,19 @@ fn icosphere_is_watertight() {
 fn real_meshes_are_watertight() {
     let dir = std::path::Path::new("/work/shared/data/meshes");
     if !dir.is_dir() {
-        println!("SKIP real_meshes_are_watertight: {} is absent", dir.display());
+        println!(
+            "SKIP real_meshes_are_watertight: {} is absent",
+            dir.display()
+        );
         return;
     }
     for (file, n_rays) in [("spot.obj", 1_000_000usize), ("horse.ply", 1_000_000)] {
         let path = dir.join(file);
-        let mesh = if file.ends_with(".obj") { load_obj(&path) } else { load_ply(&path) };
+        let mesh = if file.ends_with(".obj") {
+            load_obj(&path)
+        } else {
+            load_ply(&path)
+        };
         let Some(mesh) = mesh else {
             println!("SKIP {file}: missing or unreadable");
             continue;
@@ -526,7 +604,8 @@ fn real_meshes_are_watertight() {
         let mut tries = 0;
         while origins.len() < 12 && tries < 2000 {
             tries += 1;
-            let p = [0, 1, 2].map(|k| ((rng.gen_range(lo[k] as f64..hi[k] as f64) / h).round() * h) as f32);
+            let p = [0, 1, 2]
+                .map(|k| ((rng.gen_range(lo[k] as f64..hi[k] as f64) / h).round() * h) as f32);
             let pv = Vec3::new(p[0], p[1], p[2]);
             let parities: Option<Vec<usize>> = (0..3)
                 .map(|_| {
@@ -538,7 +617,11 @@ fn real_meshes_are_watertight() {
                 origins.push(p);
             }
         }
-        assert!(origins.len() >= 4, "{file}: found only {} interior points", origins.len());
+        assert!(
+            origins.len() >= 4,
+            "{file}: found only {} interior points",
+            origins.len()
+        );
         let t = shoot(&mesh, &origins, n_rays, &mut rng);
         report(&mesh, &t, start.elapsed().as_secs_f64());
         assert_eq!(t.wt_miss, 0, "{file}: watertight let rays through");

@@ -186,10 +186,14 @@ fn polygon_cast(ray: &Ray, poly: &Polygon, rule: Rule) -> Option<RayHit> {
         let cur_above = cur.1 > 0.0;
         if cur_above != prev_above {
             let c = prev.0 * cur.1 - prev.1 * cur.0;
-            let me = prev.0.abs().max(prev.1.abs()).max(cur.0.abs().max(cur.1.abs()));
+            let me = prev
+                .0
+                .abs()
+                .max(prev.1.abs())
+                .max(cur.0.abs().max(cur.1.abs()));
             let e = e_p + EPS * me;
-            let e_c = (4.0 * me * e + 2.0 * e * e + 2.0 * EPS * me * me) * (1.0 + 8.0 * EPS)
-                + 2.0 * ETA;
+            let e_c =
+                (4.0 * me * e + 2.0 * e * e + 2.0 * EPS * me * me) * (1.0 + 8.0 * EPS) + 2.0 * ETA;
             if !certain(c, e_c) {
                 return polygon_exact(ray, poly, rule);
             }
@@ -312,7 +316,11 @@ pub fn point_in_polygon_crossings(p: [Real; 2], verts: &[[Real; 2]]) -> bool {
     let mut a = last;
     let mut inside = false;
     for &b in verts {
-        let (lo_y, hi_y) = if a[1] <= b[1] { (a[1], b[1]) } else { (b[1], a[1]) };
+        let (lo_y, hi_y) = if a[1] <= b[1] {
+            (a[1], b[1])
+        } else {
+            (b[1], a[1])
+        };
         if lo_y <= p[1] && p[1] <= hi_y {
             let in_x = a[0].min(b[0]) <= p[0] && p[0] <= a[0].max(b[0]);
             let ya = a[1] >= p[1];

@@ -19,9 +19,9 @@
 
 use super::super::geom::{Ray, Triangle, TriangleHit};
 use super::super::{to_f64x3, Real, Vec3};
-use glam::Vec3Swizzles;
 use super::RayCast;
 use crate::exact::{orient3d, rational, sign_rational, triple_sign, Rational};
+use glam::Vec3Swizzles;
 
 // ---------------------------------------------------------------------------------------------
 // Möller–Trumbore
@@ -390,14 +390,19 @@ pub fn watertight_pre(r: &WatertightRay, tri: &Triangle) -> Option<TriangleHit> 
         Vec3::new(a.y, b.y, c.y),
         Vec3::new(a.z, b.z, c.z),
     ];
-    let (rx, ry, rz) = (rows[r.kx as usize], rows[r.ky as usize], rows[r.kz as usize]);
+    let (rx, ry, rz) = (
+        rows[r.kx as usize],
+        rows[r.ky as usize],
+        rows[r.kz as usize],
+    );
     let m = rx.abs().max(ry.abs()).max(rz.abs()).max_element();
     // Sheared x and y of the three vertices, `p[kx] − Sx·p[kz]` lane by lane.
     let x = rx - r.sx * rz;
     let y = ry - r.sy * rz;
     // (U, V, W) = (Cx·By − Cy·Bx, Ax·Cy − Ay·Cx, Bx·Ay − By·Ax).
     let uvw = x.zxy() * y.yzx() - y.zxy() * x.yzx();
-    if !(m >= M_LO && m <= M_HI) {
+    if !(M_LO..=M_HI).contains(&m) {
+        // Out of the filter's range, or NaN.
         return watertight_slow(r, tri, [UNDECIDED; 3]);
     }
     let m2 = m * m;
@@ -559,8 +564,9 @@ fn outputs_slow(r: &WatertightRay, tri: &Triangle) -> TriangleHit {
     let (t, u, w) = out
         .or_else(|| outputs_rational(o, d, v))
         .unwrap_or((r.t_min as f64, 0.0, 0.0));
-    let hu = (u as Real).max(0.0).min(1.0);
-    let hv = (w as Real).max(0.0).min(1.0 - hu);
+    // Finite here; `1 − hu ≥ 0`, so neither clamp can panic.
+    let hu = (u as Real).clamp(0.0, 1.0);
+    let hv = (w as Real).clamp(0.0, 1.0 - hu);
     TriangleHit {
         t: (t as Real).max(r.t_min).min(r.t_max),
         u: hu,
