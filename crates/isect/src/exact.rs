@@ -18,7 +18,9 @@ fn sign(x: f64) -> i8 {
 }
 
 /// Sign of the 2D orientation of `(a, b, c)`: `1` counter-clockwise, `-1` clockwise, `0`
-/// collinear. Exact for every finite input.
+/// collinear. Exact while the adaptive expansions neither overflow nor underflow: always for
+/// `f32` coordinates, and for `f64` coordinates of magnitude within about `[1e-140, 1e140]`
+/// (callers with wider `f64` ranges fall back to [`Rational`]).
 #[inline]
 pub fn orient2d(a: [f64; 2], b: [f64; 2], c: [f64; 2]) -> i8 {
     let p = |v: [f64; 2]| robust::Coord { x: v[0], y: v[1] };
@@ -27,7 +29,8 @@ pub fn orient2d(a: [f64; 2], b: [f64; 2], c: [f64; 2]) -> i8 {
 
 /// Sign of the 3D orientation of `d` against the plane through `(a, b, c)`: the sign of
 /// `(a − d) · ((b − d) × (c − d))`. `1` when `d` lies below the plane (where `a, b, c` appear
-/// counter-clockwise seen from above), `-1` above, `0` coplanar. Exact for every finite input.
+/// counter-clockwise seen from above), `-1` above, `0` coplanar. Exact under the same range
+/// condition as [`orient2d`] (about `[1e-70, 1e70]` for `f64`, always for `f32` coordinates).
 #[inline]
 pub fn orient3d(a: [f64; 3], b: [f64; 3], c: [f64; 3], d: [f64; 3]) -> i8 {
     let p = |v: [f64; 3]| robust::Coord3D {
@@ -65,8 +68,12 @@ pub fn sign_rational(x: &Rational) -> i8 {
 /// degree-3 polynomial of differences.
 const FILTER: f64 = 16.0 * f64::EPSILON;
 
-/// Below this permanent the filter's relative bound could fail through underflow.
-const TINY: f64 = 1e-250;
+/// Inputs larger than this skip the filter (its products could overflow).
+const HUGE: f64 = 1e100;
+
+/// Absolute slack for underflow: each of the filter's products can lose at most 2^-1074 to
+/// underflow, magnified by later factors of at most 2·HUGE, far below this.
+const UNDERFLOW: f64 = 1e-200;
 
 /// Sign of the triple product `d · ((a − o) × (b − o))`, exactly, for finite inputs
 /// (`0` when any input is not finite).
@@ -74,7 +81,9 @@ const TINY: f64 = 1e-250;
 /// This is the edge function of ray/triangle tests (the Plücker or scaled-barycentric form):
 /// it is antisymmetric in `a` and `b`, so two triangles sharing the edge `a b` see exactly
 /// opposite signs and a ray can never pass between them. Filtered: computed in `f64` with a
-/// forward error bound, and only when the bound cannot decide, in rational arithmetic.
+/// forward error bound (relative, plus an absolute slack for underflow; inputs above 1e100
+/// skip the filter), and only when the bound cannot decide, in rational arithmetic. Exact for
+/// every finite input.
 pub fn triple_sign(d: [f64; 3], a: [f64; 3], b: [f64; 3], o: [f64; 3]) -> i8 {
     let ax = a[0] - o[0];
     let ay = a[1] - o[1];
@@ -89,7 +98,9 @@ pub fn triple_sign(d: [f64; 3], a: [f64; 3], b: [f64; 3], o: [f64; 3]) -> i8 {
     let perm = d[0].abs() * (ay.abs() * bz.abs() + az.abs() * by.abs())
         + d[1].abs() * (az.abs() * bx.abs() + ax.abs() * bz.abs())
         + d[2].abs() * (ax.abs() * by.abs() + ay.abs() * bx.abs());
-    if perm.is_finite() && perm > TINY && v.abs() > FILTER * perm {
+    let max_abs = d.iter().chain(&a).chain(&b).chain(&o).fold(0.0f64, |m, x| m.max(x.abs()));
+    // `max_abs <= HUGE` is false for NaN and infinity, which go to the exact path (answer 0).
+    if max_abs <= HUGE && v.abs() > FILTER * perm + UNDERFLOW {
         return sign(v);
     }
     triple_sign_exact(d, a, b, o).unwrap_or(0)
@@ -158,6 +169,10 @@ mod tests {
             1
         );
         assert_eq!(triple_sign([f64::NAN, 0.0, 1.0], a, b, o), 0);
+        // Underflowing products magnified by a huge factor (the filter must not trust them).
+        assert_eq!(triple_sign([1e300, 0.0, 0.0], [0.0, 1e-200, 0.0], [0.0, 0.0, 1e-200], [0.0; 3]), 1);
+        assert_eq!(triple_sign([-1e300, 0.0, 0.0], [0.0, 1e-200, 0.0], [0.0, 0.0, 1e-200], [0.0; 3]), -1);
+        assert_eq!(triple_sign([1.0, 0.0, 0.0], [0.0, 1e-170, 0.0], [0.0, 0.0, 1e-170], [0.0; 3]), 1);
     }
 
     #[test]
