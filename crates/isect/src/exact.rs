@@ -98,7 +98,12 @@ pub fn triple_sign(d: [f64; 3], a: [f64; 3], b: [f64; 3], o: [f64; 3]) -> i8 {
     let perm = d[0].abs() * (ay.abs() * bz.abs() + az.abs() * by.abs())
         + d[1].abs() * (az.abs() * bx.abs() + ax.abs() * bz.abs())
         + d[2].abs() * (ax.abs() * by.abs() + ay.abs() * bx.abs());
-    let max_abs = d.iter().chain(&a).chain(&b).chain(&o).fold(0.0f64, |m, x| m.max(x.abs()));
+    let max_abs = d
+        .iter()
+        .chain(&a)
+        .chain(&b)
+        .chain(&o)
+        .fold(0.0f64, |m, x| m.max(x.abs()));
     // `max_abs <= HUGE` is false for NaN and infinity, which go to the exact path (answer 0).
     if max_abs <= HUGE && v.abs() > FILTER * perm + UNDERFLOW {
         return sign(v);
@@ -170,9 +175,33 @@ mod tests {
         );
         assert_eq!(triple_sign([f64::NAN, 0.0, 1.0], a, b, o), 0);
         // Underflowing products magnified by a huge factor (the filter must not trust them).
-        assert_eq!(triple_sign([1e300, 0.0, 0.0], [0.0, 1e-200, 0.0], [0.0, 0.0, 1e-200], [0.0; 3]), 1);
-        assert_eq!(triple_sign([-1e300, 0.0, 0.0], [0.0, 1e-200, 0.0], [0.0, 0.0, 1e-200], [0.0; 3]), -1);
-        assert_eq!(triple_sign([1.0, 0.0, 0.0], [0.0, 1e-170, 0.0], [0.0, 0.0, 1e-170], [0.0; 3]), 1);
+        assert_eq!(
+            triple_sign(
+                [1e300, 0.0, 0.0],
+                [0.0, 1e-200, 0.0],
+                [0.0, 0.0, 1e-200],
+                [0.0; 3]
+            ),
+            1
+        );
+        assert_eq!(
+            triple_sign(
+                [-1e300, 0.0, 0.0],
+                [0.0, 1e-200, 0.0],
+                [0.0, 0.0, 1e-200],
+                [0.0; 3]
+            ),
+            -1
+        );
+        assert_eq!(
+            triple_sign(
+                [1.0, 0.0, 0.0],
+                [0.0, 1e-170, 0.0],
+                [0.0, 0.0, 1e-170],
+                [0.0; 3]
+            ),
+            1
+        );
     }
 
     #[test]
