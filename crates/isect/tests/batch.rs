@@ -73,7 +73,7 @@ mod exact {
         let t = dot(&e1, &cross(&e2, &s)) / &det;
         let one = qi(1);
         let inside = sgn(&u) >= 0 && sgn(&w) >= 0 && (&u + &w) <= one;
-        let in_range = t >= q(t0) && t1.map_or(true, |t1| t <= q(t1));
+        let in_range = t >= q(t0) && t1.is_none_or(|t1| t <= q(t1));
         (inside && in_range).then_some((t, u, w))
     }
 

@@ -271,7 +271,7 @@ fn det_adj(g: &[Vec<Z>]) -> (Z, Vec<Vec<Z>>) {
                 let cols: Vec<usize> = (0..3).filter(|&x| x != c).collect();
                 let minor = &g[rows[0]][cols[0]] * &g[rows[1]][cols[1]]
                     - &g[rows[0]][cols[1]] * &g[rows[1]][cols[0]];
-                if (r + c) % 2 == 0 {
+                if (r + c).is_multiple_of(2) {
                     minor
                 } else {
                     -minor

@@ -41,10 +41,10 @@ pub fn clip(o: [f64; 3], d: [f64; 3], t_min: f64, t_max: f64, hs: &[Hs]) -> Inte
         } else {
             let t = &b / &a;
             if a.is_positive() {
-                if hi.as_ref().map_or(true, |x| &t < x) {
+                if hi.as_ref().is_none_or(|x| &t < x) {
                     hi = Some(t);
                 }
-            } else if lo.as_ref().map_or(true, |x| &t > x) {
+            } else if lo.as_ref().is_none_or(|x| &t > x) {
                 lo = Some(t);
             }
         }

@@ -528,13 +528,13 @@ fn exact_clip(ray: &Ray, hs: &[HalfSpace]) -> Option<(Option<Rational>, Option<R
             }
             1 => {
                 let t = num / den;
-                if hi.as_ref().map_or(true, |h| &t < h) {
+                if hi.as_ref().is_none_or(|h| &t < h) {
                     hi = Some(t);
                 }
             }
             _ => {
                 let t = num / den;
-                if lo.as_ref().map_or(true, |l| &t > l) {
+                if lo.as_ref().is_none_or(|l| &t > l) {
                     lo = Some(t);
                 }
             }

@@ -1065,7 +1065,11 @@ fn extra_axis<A: SatShape + ?Sized, B: SatShape + ?Sized>(a: &A, b: &B, k: usize
         let p = k / 2;
         let (x, y) = (a.edge_direction(p / nb), b.edge_direction(p % nb));
         let m = x.cross(y);
-        return if k % 2 == 0 { m.cross(x) } else { m.cross(y) };
+        return if k.is_multiple_of(2) {
+            m.cross(x)
+        } else {
+            m.cross(y)
+        };
     }
     k -= 2 * na * nb;
     if k < 3 * ne {
