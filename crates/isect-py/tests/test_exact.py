@@ -531,3 +531,23 @@ def test_ray_polygon_against_reference(dtype):
             qp = (refs.q(p[0]), refs.q(p[1]))
             if not refs.on_boundary_2d(qp, qv2):
                 assert wn[i] == refs.winding_2d(qp, qv2)
+
+
+def test_ray_polygon_with_given_plane():
+    """A figure whose signed areas cancel (a bow tie) has no Newell normal: give its plane."""
+    bow = np.array([[0, 0, 1], [2, 2, 1], [2, 0, 1], [0, 2, 1]], float)
+    o = np.array([[0.5, 1.0, 3.0], [1.0, 1.0, 3.0], [1.0, 0.25, 3.0], [0.25, 1.5, 3.0]])
+    d = np.array([0.0, 0.0, -1.0])
+    with pytest.raises(ValueError, match="vertices"):
+        isect.ray_polygon_crossings(o, d, bow)
+    hit, t = isect.ray_polygon_crossings(o, d, bow, plane=([0.0, 0.0, 1.0], -1.0))
+    # left lobe x < y-ish regions: (0.5, 1) inside the left triangle, (1, 1) the crossing point
+    # (on both edges), (1, 0.25) in the bottom gap (outside), (0.25, 1.5) inside the left lobe
+    assert hit.tolist() == [True, True, False, True]
+    assert np.allclose(t[hit], 2.0)
+    with pytest.raises(ValueError, match="vertices"):  # far from the given plane
+        isect.ray_polygon_crossings(o, d, bow, plane=([0.0, 0.0, 1.0], 5.0))
+    with pytest.raises(ValueError, match="plane"):
+        isect.ray_polygon_crossings(o, d, bow, plane=[0.0, 0.0, 1.0])
+    with pytest.raises(ValueError, match="plane_normal"):
+        isect.ray_polygon_crossings(o, d, bow, plane=([0.0, np.nan, 1.0], -1.0))

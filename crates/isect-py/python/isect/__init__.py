@@ -166,6 +166,7 @@ from . import (  # noqa: E402  (the submodules mirroring the Rust paths)
 )
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 
 def batch_backend() -> str:
@@ -174,7 +175,7 @@ def batch_backend() -> str:
     return _isect.batch_backend()
 
 
-def triangle_is_degenerate(tris) -> np.ndarray:
+def triangle_is_degenerate(tris: ArrayLike) -> np.ndarray:
     """Whether each triangle of ``tris`` (shape ``(N, 3, 3)``) has exactly collinear vertices.
 
     Exact: decided with robust orientation predicates on the given coordinates

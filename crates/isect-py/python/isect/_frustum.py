@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from typing import Optional, Tuple
+from typing import Any, Optional, Tuple
 
 from . import _isect
 from ._doc import BOOL, BOXES, CLASS, FRUSTUM, OBBS, SPHERES, doc
@@ -25,7 +25,8 @@ _EXACT = (
 )
 
 
-def _f(native, view_proj, depth, ndc_min, ndc_max, **rest):
+def _f(native: Any, view_proj: ArrayLike, depth: str, ndc_min: Optional[ArrayLike], ndc_max: Optional[ArrayLike],
+       **rest: ArrayLike) -> Any:
     return call(native, view_proj=view_proj, ndc_min=ndc_min, ndc_max=ndc_max, depth=depth, **rest)
 
 

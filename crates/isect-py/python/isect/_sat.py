@@ -127,8 +127,8 @@ _SHAPES = (
 )
 
 
-def _native_args(a: _Shape, b: _Shape, **extra: Any) -> Tuple[Any, ...]:
-    """(a_kind, a_args, b_kind, b_args, *extra) with every array converted to one dtype."""
+def _native_args(a: _Shape, b: _Shape, **extra: Any) -> Tuple[str, Tuple[Any, ...], str, Tuple[Any, ...], List[Any]]:
+    """(a_kind, a_args, b_kind, b_args, [extra arrays]) with every array converted to one dtype."""
     for name, s in (("a", a), ("b", b)):
         if not isinstance(s, _Shape):
             raise ValueError(f"{name}: expected isect.Aabbs, Obbs, Triangles, ConvexPolyhedron or Frusta, got {type(s)}")
@@ -139,7 +139,7 @@ def _native_args(a: _Shape, b: _Shape, **extra: Any) -> Tuple[Any, ...]:
     def side(p: str, s: _Shape) -> Tuple[Any, ...]:
         return tuple(conv.get(f"{p}.{k}", v) for k, v in s._named.items())
 
-    return (a.kind, side("a", a), b.kind, side("b", b), *[conv[k] for k in extra])
+    return a.kind, side("a", a), b.kind, side("b", b), [conv[k] for k in extra]
 
 
 @doc("Overlap of two closed convex shapes by the separating axis test (RTR4 §22.2).", [_SHAPES], BOOL,
@@ -150,7 +150,8 @@ def _native_args(a: _Shape, b: _Shape, **extra: Any) -> Tuple[Any, ...]:
      "Axes: the face normals of both, every edge x edge product, and completion axes for\n"
      "points and segments (zero-area triangles, boxes flat on two axes).")
 def sat_overlap(a: Any, b: Any) -> Bools:
-    return _isect.sat_overlap(*_native_args(a, b), False)
+    ak, aa, bk, ba, _ = _native_args(a, b)
+    return _isect.sat_overlap(ak, aa, bk, ba, False)
 
 
 @doc("Overlap of two closed convex shapes by the separating axis test, exact (RTR4 §22.2).", [_SHAPES], BOOL,
@@ -159,7 +160,8 @@ def sat_overlap(a: Any, b: Any) -> Bools:
      "built in rationals, filtered. A polyhedron without vertices answers True.",
      "``isect::{f32,f64}::query::sat::overlap_exact`` (through ``&dyn SatShape``)")
 def sat_overlap_exact(a: Any, b: Any) -> Bools:
-    return _isect.sat_overlap(*_native_args(a, b), True)
+    ak, aa, bk, ba, _ = _native_args(a, b)
+    return _isect.sat_overlap(ak, aa, bk, ba, True)
 
 
 @doc("The first separating axis of the candidate set per pair (RTR4 §22.2).", [_SHAPES],
@@ -177,7 +179,8 @@ def sat_overlap_exact(a: Any, b: Any) -> Bools:
      "Candidate order: face normals of ``a``, of ``b``, then edge x edge products, then the\n"
      "completion axes.")
 def sat_separating_axis(a: Any, b: Any) -> Tuple[Bools, Any, Any, Any]:
-    return _isect.sat_separating_axis(*_native_args(a, b))
+    ak, aa, bk, ba, _ = _native_args(a, b)
+    return _isect.sat_separating_axis(ak, aa, bk, ba)
 
 
 @doc("Whether the given axis separates the projections of each pair (RTR4 §22.2).",
@@ -186,7 +189,8 @@ def sat_separating_axis(a: Any, b: Any) -> Tuple[Bools, Any, Any, Any]:
      "certain, a narrower one is re-checked in rationals; touching is not separated.",
      "``isect::{f32,f64}::query::sat::separated_on_axis`` (through ``&dyn SatShape``)")
 def sat_separated_on_axis(a: Any, b: Any, axes: ArrayLike) -> Bools:
-    return _isect.sat_separated_on_axis(*_native_args(a, b, axes=axes))
+    ak, aa, bk, ba, (ax,) = _native_args(a, b, axes=axes)
+    return _isect.sat_separated_on_axis(ak, aa, bk, ba, ax)
 
 
 def sat_cache(n: int) -> np.ndarray:
@@ -207,4 +211,5 @@ def sat_cache(n: int) -> np.ndarray:
 def sat_overlap_cached(a: Any, b: Any, cache: np.ndarray) -> Bools:
     if not (isinstance(cache, np.ndarray) and cache.dtype == np.int64):
         raise ValueError("cache: expected an int64 array of shape (N, 5) (isect.sat_cache(N))")
-    return _isect.sat_overlap_cached(*_native_args(a, b), cache)
+    ak, aa, bk, ba, _ = _native_args(a, b)
+    return _isect.sat_overlap_cached(ak, aa, bk, ba, cache)
