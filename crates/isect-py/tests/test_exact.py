@@ -439,8 +439,11 @@ def test_ray_obb_kdop_polyhedron_against_reference(dtype):
     r = rays(rng, N, o["c"] + (o["ax"] * o["h"][:, :, None]).sum(1))  # aim at a corner
     ref = [refs.ray_obb_signed_perm(r["o"][i], r["d"][i], r["t0"][i], r["t1"][i], o["c"][i], o["ax"][i], o["h"][i])
            for i in range(N)]
-    hit, t = isect.ray_box_slabs_obb(*cast(dtype, r["o"], r["d"], o["c"], o["ax"], o["h"], r["t0"], r["t1"]))
+    oargs = cast(dtype, r["o"], r["d"], o["c"], o["ax"], o["h"], r["t0"], r["t1"])
+    hit, t = isect.ray_box_slabs_obb(*oargs)
     cmp_t(hit, t, ref, dtype, 500 * eps, never_late=True)
+    hit2, lo_, hi_ = isect.ray_box_slabs_obb_interval(*oargs)
+    assert (hit2 == hit).all() and np.array_equal(lo_, t, equal_nan=True) and (hi_[hit] >= lo_[hit]).all()
     for slabs in (3, 7, 9, 13):
         k = gen_group("kdop", rng, N, slabs)
         nrm = kdop_normals(slabs)
@@ -457,8 +460,11 @@ def test_ray_obb_kdop_polyhedron_against_reference(dtype):
 
     r = rays(rng, N, np.tile([0.0, 0.0, 1.5], (N, 1)))  # aim at a vertex
     ref = [refs.ray_polyhedron(r["o"][i], r["d"][i], r["t0"][i], r["t1"][i], OCTA_N, OCTA_D) for i in range(N)]
-    hit, t = isect.ray_box_convex_polyhedron(*cast(dtype, r["o"], r["d"], OCTA_N, OCTA_D, r["t0"], r["t1"]))
+    pargs = cast(dtype, r["o"], r["d"], OCTA_N, OCTA_D, r["t0"], r["t1"])
+    hit, t = isect.ray_box_convex_polyhedron(*pargs)
     cmp_t(hit, t, ref, dtype, 500 * eps, never_late=True)
+    hit2, lo_, hi_ = isect.ray_box_convex_polyhedron_interval(*pargs)
+    assert (hit2 == hit).all() and np.array_equal(lo_, t, equal_nan=True) and (hi_[hit] >= lo_[hit]).all()
     assert any(x is not None for x in ref)
 
 
@@ -551,3 +557,13 @@ def test_ray_polygon_with_given_plane():
         isect.ray_polygon_crossings(o, d, bow, plane=[0.0, 0.0, 1.0])
     with pytest.raises(ValueError, match="plane_normal"):
         isect.ray_polygon_crossings(o, d, bow, plane=([0.0, np.nan, 1.0], -1.0))
+
+
+@pytest.mark.parametrize("dtype", DTYPES)
+def test_triangle_is_degenerate_against_reference(dtype):
+    rng = rng_for("degenerate")
+    t = grid(rng, (N, 3, 3), -2, 2)
+    t[::3, 2] = 2 * t[::3, 1] - t[::3, 0]  # collinear by construction
+    ref = [refs.tri_degenerate(x) for x in t]
+    assert isect.triangle_is_degenerate(t.astype(dtype)).tolist() == ref
+    assert sum(ref) >= N // 3

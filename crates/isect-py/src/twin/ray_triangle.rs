@@ -5,7 +5,7 @@ use super::dec::{Rays, Tris};
 use super::m::batch;
 use super::m::geom::{Ray, Triangle};
 use super::m::query::ray_triangle as q;
-use super::{arr, inputs, tri_hits, tuple, Obj, T};
+use super::{arr, inputs, tri_hits, tuple, Obj, BLOCK, T};
 use crate::arrays::{decode_block, first_bad, run_chunks, value_error, Cached, Mapped};
 use pyo3::prelude::*;
 
@@ -36,7 +36,6 @@ pub fn ray_triangle_moller_trumbore<'py>(
 /// One ray against every triangle by the batch driver, checking the triangles as they are
 /// gathered; misses get NaN for `t, u, v`.
 fn many<'py>(py: Python<'py>, ray: Ray, tris: &Tris<'_>) -> Obj<'py> {
-    const B: usize = 256;
     let n = crate::arrays::decoded_len(tris)?;
     let r = py.allow_threads(|| {
         run_chunks::<(Vec<bool>, Vec<T>, Vec<T>, Vec<T>)>(n, |base, (h, t, u, v)| {
@@ -45,14 +44,14 @@ fn many<'py>(py: Python<'py>, ray: Ray, tris: &Tris<'_>) -> Obj<'py> {
                 v1: super::m::Vec3::ZERO,
                 v2: super::m::Vec3::ZERO,
             };
-            let mut buf = [zero; B];
+            let mut buf = [zero; BLOCK];
             let mut ok = true;
             let blocks = h
-                .chunks_mut(B)
-                .zip(t.chunks_mut(B))
-                .zip(u.chunks_mut(B).zip(v.chunks_mut(B)));
+                .chunks_mut(BLOCK)
+                .zip(t.chunks_mut(BLOCK))
+                .zip(u.chunks_mut(BLOCK).zip(v.chunks_mut(BLOCK)));
             for (j, ((h, t), (u, v))) in blocks.enumerate() {
-                let b0 = base + j * B;
+                let b0 = base + j * BLOCK;
                 let buf = &mut buf[..h.len()];
                 ok &= decode_block(tris, b0, buf);
                 ok &= batch::ray_triangle_many(&ray, buf, h, t, u, v).is_ok();
