@@ -56,8 +56,9 @@ def main():
     # --- sphere/AABB (Arvo), about 50% overlap
     c = rng.uniform(-1, 1, (n, 3)).astype(f32)
     r = rng.uniform(0.05, 0.3, n).astype(f32)
-    lo = rng.uniform(-1, 1, (n, 3)).astype(f32)
-    hi = lo + rng.uniform(0.05, 0.6, (n, 3)).astype(f32)
+    # Boxes placed around the spheres so that about half of the pairs overlap.
+    lo = (c + rng.uniform(-0.45, 0.15, (n, 3))).astype(f32)
+    hi = (lo + rng.uniform(0.1, 0.3, (n, 3))).astype(f32)
     cs, los, his = [np.ascontiguousarray(a.T) for a in (c, lo, hi)]
 
     def np_sphere_aabb():
@@ -73,8 +74,8 @@ def main():
     row(f"sphere/AABB ({ref.mean():.0%} hit)", n, c.nbytes + r.nbytes + lo.nbytes + hi.nbytes, (w0, c0), (w1, c1), bw)
 
     # --- AABB/AABB, about 50% overlap
-    lo2 = rng.uniform(-1, 1, (n, 3)).astype(f32)
-    hi2 = lo2 + rng.uniform(0.2, 1.0, (n, 3)).astype(f32)
+    lo2 = (lo + rng.uniform(-0.24, 0.24, (n, 3))).astype(f32)
+    hi2 = (lo2 + rng.uniform(0.1, 0.35, (n, 3))).astype(f32)
     lo2s, hi2s = [np.ascontiguousarray(a.T) for a in (lo2, hi2)]
 
     def np_aabb_aabb():
@@ -92,6 +93,11 @@ def main():
     o = np.array([0.0, 0.0, -5.0], f32)
     d = np.array([0.05, 0.03, 1.0], f32)
     inv = (1.0 / d).astype(f32)
+    # Boxes scattered along the ray so that about half of them are hit.
+    p = o + rng.uniform(1, 9, n)[:, None] * d + rng.uniform(-0.14, 0.14, (n, 3)) * np.array([1, 1, 0])
+    lo = (p - 0.1).astype(f32)
+    hi = (p + 0.1).astype(f32)
+    los, his = [np.ascontiguousarray(a.T) for a in (lo, hi)]
 
     def np_ray_aabb():
         tn = np.zeros(n, f32)

@@ -6,7 +6,7 @@
 //!
 //! Meshes: a subdivided icosphere built here (f32 coordinates snapped to a 2^-20 grid so that
 //! edge midpoints and the directions to them are exact), and closed meshes from
-//! `/work/shared/data/meshes` read by the tiny OBJ / PLY readers below (skipped with a message
+//! `../shared/data/meshes` (beside the repository; `ISECT_MESHES` overrides it) read by the tiny OBJ / PLY readers below (skipped with a message
 //! when the folder is absent or a mesh is not closed).
 //!
 //! Candidate filter: per origin, directions are bucketed on the six faces of a cube around the
@@ -564,7 +564,15 @@ fn icosphere_is_watertight() {
 
 #[test]
 fn real_meshes_are_watertight() {
-    let dir = std::path::Path::new("/work/shared/data/meshes");
+    // The shared data lives beside the repository (`../shared/data/meshes`);
+    // `ISECT_MESHES` overrides the folder.
+    let dir = match std::env::var_os("ISECT_MESHES") {
+        Some(d) => std::path::PathBuf::from(d),
+        None => {
+            std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../../shared/data/meshes")
+        }
+    };
+    let dir = dir.as_path();
     if !dir.is_dir() {
         println!(
             "SKIP real_meshes_are_watertight: {} is absent",
