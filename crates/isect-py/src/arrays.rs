@@ -6,7 +6,7 @@
 //! every error.
 //!
 //! Two layers of drivers:
-//! - [`fill`], [`fill2`], [`fill4`]: `out[i] = f(i)` in parallel, for inputs already checked.
+//! - [`fill`]: `out[i] = f(i)` in parallel, for inputs already checked.
 //! - [`map`] and [`run_chunks`]: the checks fused into the loop. Each row is read once: a
 //!   [`Decode`] turns row `i` of its arrays into a library value *and* a branch-free "valid"
 //!   flag; only when some row is invalid is it looked at again, to name the argument and
@@ -213,18 +213,6 @@ impl<'py, T: Float> Input<'py, T> {
         Ok(r)
     }
 
-    /// Like [`Input::rows`], every value must be non-NaN (infinities allowed: ray intervals).
-    pub fn not_nan_rows(&self, row_shape: &[usize]) -> PyResult<Rows<'_, T>> {
-        let r = self.rows(row_shape)?;
-        if let Some(i) = r.data.iter().position(|x| x.partial_cmp(x).is_none()) {
-            return Err(PyValueError::new_err(format!(
-                "{}: value at flat index {i} is NaN",
-                self.name
-            )));
-        }
-        Ok(r)
-    }
-
     /// The argument's name (for messages).
     pub fn name(&self) -> &'static str {
         self.name
@@ -316,59 +304,6 @@ pub fn fill<O: Send + Copy + Default>(n: usize, f: impl Fn(usize) -> O + Sync) -
             }
         });
     out
-}
-
-/// Fills two outputs at once: `(a[i], b[i]) = f(i)`.
-pub fn fill2<A, B>(n: usize, f: impl Fn(usize) -> (A, B) + Sync) -> (Vec<A>, Vec<B>)
-where
-    A: Send + Copy + Default,
-    B: Send + Copy + Default,
-{
-    let mut a = vec![A::default(); n];
-    let mut b = vec![B::default(); n];
-    a.par_chunks_mut(CHUNK)
-        .zip(b.par_chunks_mut(CHUNK))
-        .enumerate()
-        .for_each(|(c, (ca, cb))| {
-            let base = c * CHUNK;
-            for (k, (oa, ob)) in ca.iter_mut().zip(cb.iter_mut()).enumerate() {
-                let (x, y) = f(base + k);
-                *oa = x;
-                *ob = y;
-            }
-        });
-    (a, b)
-}
-
-/// Fills four outputs at once (ray/triangle: hit, t, u, v).
-#[allow(clippy::type_complexity)]
-pub fn fill4<A, B>(
-    n: usize,
-    f: impl Fn(usize) -> (A, B, B, B) + Sync,
-) -> (Vec<A>, Vec<B>, Vec<B>, Vec<B>)
-where
-    A: Send + Copy + Default,
-    B: Send + Copy + Default,
-{
-    let mut a = vec![A::default(); n];
-    let mut b = vec![B::default(); n];
-    let mut c = vec![B::default(); n];
-    let mut d = vec![B::default(); n];
-    a.par_chunks_mut(CHUNK)
-        .zip(b.par_chunks_mut(CHUNK))
-        .zip(c.par_chunks_mut(CHUNK).zip(d.par_chunks_mut(CHUNK)))
-        .enumerate()
-        .for_each(|(ci, ((ca, cb), (cc, cd)))| {
-            let base = ci * CHUNK;
-            for k in 0..ca.len() {
-                let (w, x, y, z) = f(base + k);
-                ca[k] = w;
-                cb[k] = x;
-                cc[k] = y;
-                cd[k] = z;
-            }
-        });
-    (a, b, c, d)
 }
 
 // ---------------------------------------------------------------------------------------------
