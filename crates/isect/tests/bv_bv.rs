@@ -5,34 +5,12 @@ mod support;
 
 use proptest::prelude::*;
 use support::gen;
+use support::gen::{aabb_any, aabb_grid, hard, quaternion, signed_permutation, vec3_hard};
 use support::q::*;
 use support::ref_bv_bv as rf;
 
 // ---------------------------------------------------------------------------------------------
 // Generators (f64 values exactly representable in f32).
-
-/// A box `(lo, hi)` from two points of one regime.
-fn aabb_from<S: Strategy<Value = [f64; 3]>>(
-    points: impl Fn() -> S,
-) -> impl Strategy<Value = ([f64; 3], [f64; 3])> {
-    (points(), points()).prop_map(|(a, b)| {
-        let lo = [a[0].min(b[0]), a[1].min(b[1]), a[2].min(b[2])];
-        let hi = [a[0].max(b[0]), a[1].max(b[1]), a[2].max(b[2])];
-        (lo, hi)
-    })
-}
-
-fn aabb_any() -> impl Strategy<Value = ([f64; 3], [f64; 3])> {
-    prop_oneof![
-        aabb_from(gen::vec3_grid),
-        aabb_from(gen::vec3_coarse),
-        aabb_from(gen::vec3_random),
-    ]
-}
-
-fn aabb_grid() -> impl Strategy<Value = ([f64; 3], [f64; 3])> {
-    prop_oneof![aabb_from(gen::vec3_grid), aabb_from(gen::vec3_coarse)]
-}
 
 fn extent_grid() -> impl Strategy<Value = f64> {
     (0i32..=8).prop_map(|k| k as f64 / 4.0)
@@ -44,41 +22,6 @@ fn extent3() -> impl Strategy<Value = [f64; 3]> {
 
 fn extent3_grid() -> impl Strategy<Value = [f64; 3]> {
     [extent_grid(), extent_grid(), extent_grid()]
-}
-
-/// A coordinate of widely varying magnitude `m·2^e` (exact in `f32`), for the exact methods'
-/// fallbacks.
-fn hard() -> impl Strategy<Value = f64> {
-    ((-1.0f64..1.0), -40i32..40).prop_map(|(m, e)| (m as f32 as f64) * 2f64.powi(e))
-}
-
-fn vec3_hard() -> impl Strategy<Value = [f64; 3]> {
-    [hard(), hard(), hard()]
-}
-
-/// A signed permutation matrix (columns = axes), `k ∈ 0..48`; exactly orthonormal.
-fn signed_permutation(k: usize) -> [[f64; 3]; 3] {
-    const PERMS: [[usize; 3]; 6] = [
-        [0, 1, 2],
-        [0, 2, 1],
-        [1, 0, 2],
-        [1, 2, 0],
-        [2, 0, 1],
-        [2, 1, 0],
-    ];
-    let p = PERMS[k % 6];
-    let s = k / 6;
-    let mut axes = [[0.0; 3]; 3];
-    for i in 0..3 {
-        axes[i][p[i]] = if s & (1 << i) != 0 { -1.0 } else { 1.0 };
-    }
-    axes
-}
-
-/// A quaternion `(w, x, y, z)` (normalized when used).
-fn quaternion() -> impl Strategy<Value = [f64; 4]> {
-    [-1.0f64..1.0, -1.0f64..1.0, -1.0f64..1.0, -1.0f64..1.0]
-        .prop_filter("non-zero", |q| q.iter().map(|x| x * x).sum::<f64>() > 1e-3)
 }
 
 /// How far from exact contact a generated pair is placed, in units of 2⁻²⁴ of the contact

@@ -5,6 +5,7 @@ mod support;
 use isect::Classification::{self, Inside, Intersecting, Outside};
 use proptest::prelude::*;
 use support::gen;
+use support::gen::{aabb_any, aabb_grid, quaternion, signed_permutation, vec3_hard};
 use support::q::*;
 use support::ref_plane_box as rf;
 
@@ -45,29 +46,6 @@ fn normal_any() -> impl Strategy<Value = [f64; 3]> {
     prop_oneof![normal_grid(), normal_random()]
 }
 
-/// A box `(lo, hi)` from two points of one regime.
-fn aabb_from<S: Strategy<Value = [f64; 3]>>(
-    points: impl Fn() -> S,
-) -> impl Strategy<Value = ([f64; 3], [f64; 3])> {
-    (points(), points()).prop_map(|(a, b)| {
-        let lo = [a[0].min(b[0]), a[1].min(b[1]), a[2].min(b[2])];
-        let hi = [a[0].max(b[0]), a[1].max(b[1]), a[2].max(b[2])];
-        (lo, hi)
-    })
-}
-
-fn aabb_any() -> impl Strategy<Value = ([f64; 3], [f64; 3])> {
-    prop_oneof![
-        aabb_from(gen::vec3_grid),
-        aabb_from(gen::vec3_coarse),
-        aabb_from(gen::vec3_random),
-    ]
-}
-
-fn aabb_grid() -> impl Strategy<Value = ([f64; 3], [f64; 3])> {
-    prop_oneof![aabb_from(gen::vec3_grid), aabb_from(gen::vec3_coarse)]
-}
-
 /// How the plane offset is chosen: free, or through a box corner (the plane then touches or
 /// nearly touches the volume), or through the centre.
 #[derive(Clone, Copy, Debug)]
@@ -90,41 +68,6 @@ fn offset_grid() -> impl Strategy<Value = Offset> {
         gen::grid().prop_map(Offset::Free),
         (0usize..8).prop_map(Offset::Corner),
     ]
-}
-
-/// A signed permutation matrix (columns = axes), indexed 0..48; exactly orthonormal.
-fn signed_permutation(k: usize) -> [[f64; 3]; 3] {
-    const PERMS: [[usize; 3]; 6] = [
-        [0, 1, 2],
-        [0, 2, 1],
-        [1, 0, 2],
-        [1, 2, 0],
-        [2, 0, 1],
-        [2, 1, 0],
-    ];
-    let p = PERMS[k % 6];
-    let s = k / 6;
-    let mut axes = [[0.0; 3]; 3];
-    for i in 0..3 {
-        axes[i][p[i]] = if s & (1 << i) != 0 { -1.0 } else { 1.0 };
-    }
-    axes
-}
-
-/// A unit quaternion `(w, x, y, z)` in `f64`.
-fn quaternion() -> impl Strategy<Value = [f64; 4]> {
-    [-1.0f64..1.0, -1.0f64..1.0, -1.0f64..1.0, -1.0f64..1.0]
-        .prop_filter("non-zero", |q| q.iter().map(|x| x * x).sum::<f64>() > 1e-3)
-}
-
-/// A coordinate of widely varying magnitude, `m·2^e` (exact in `f32`): sums of products of
-/// such values round even in `f64`, so the exact methods' rational fallbacks are exercised.
-fn hard() -> impl Strategy<Value = f64> {
-    ((-1.0f64..1.0), -40i32..40).prop_map(|(m, e)| (m as f32 as f64) * 2f64.powi(e))
-}
-
-fn vec3_hard() -> impl Strategy<Value = [f64; 3]> {
-    [hard(), hard(), hard()]
 }
 
 /// The exact tolerance pieces, as rationals.

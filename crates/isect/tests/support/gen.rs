@@ -64,3 +64,66 @@ pub fn direction() -> impl Strategy<Value = [f64; 3]> {
     prop_oneof![vec3_coarse(), vec3_random(), vec3_grid()]
         .prop_filter("non-zero", |d| d.iter().any(|&x| x != 0.0))
 }
+
+// Shared by the bounding-volume and plane/box tests.
+
+/// A box `(lo, hi)` from two points of one regime.
+pub fn aabb_from<S: Strategy<Value = [f64; 3]>>(
+    points: impl Fn() -> S,
+) -> impl Strategy<Value = ([f64; 3], [f64; 3])> {
+    (points(), points()).prop_map(|(a, b)| {
+        let lo = [a[0].min(b[0]), a[1].min(b[1]), a[2].min(b[2])];
+        let hi = [a[0].max(b[0]), a[1].max(b[1]), a[2].max(b[2])];
+        (lo, hi)
+    })
+}
+
+/// A box `(lo, hi)` from any regime.
+pub fn aabb_any() -> impl Strategy<Value = ([f64; 3], [f64; 3])> {
+    prop_oneof![
+        aabb_from(vec3_grid),
+        aabb_from(vec3_coarse),
+        aabb_from(vec3_random),
+    ]
+}
+
+/// A box `(lo, hi)` on the grids.
+pub fn aabb_grid() -> impl Strategy<Value = ([f64; 3], [f64; 3])> {
+    prop_oneof![aabb_from(vec3_grid), aabb_from(vec3_coarse)]
+}
+
+/// A coordinate of widely varying magnitude `m·2^e` (exact in `f32`), for the exact methods'
+/// fallbacks.
+pub fn hard() -> impl Strategy<Value = f64> {
+    ((-1.0f64..1.0), -40i32..40).prop_map(|(m, e)| (m as f32 as f64) * 2f64.powi(e))
+}
+
+/// A triple of [`hard`] coordinates.
+pub fn vec3_hard() -> impl Strategy<Value = [f64; 3]> {
+    [hard(), hard(), hard()]
+}
+
+/// A signed permutation matrix (columns = axes), `k ∈ 0..48`; exactly orthonormal.
+pub fn signed_permutation(k: usize) -> [[f64; 3]; 3] {
+    const PERMS: [[usize; 3]; 6] = [
+        [0, 1, 2],
+        [0, 2, 1],
+        [1, 0, 2],
+        [1, 2, 0],
+        [2, 0, 1],
+        [2, 1, 0],
+    ];
+    let p = PERMS[k % 6];
+    let s = k / 6;
+    let mut axes = [[0.0; 3]; 3];
+    for i in 0..3 {
+        axes[i][p[i]] = if s & (1 << i) != 0 { -1.0 } else { 1.0 };
+    }
+    axes
+}
+
+/// A quaternion `(w, x, y, z)` (normalized when used).
+pub fn quaternion() -> impl Strategy<Value = [f64; 4]> {
+    [-1.0f64..1.0, -1.0f64..1.0, -1.0f64..1.0, -1.0f64..1.0]
+        .prop_filter("non-zero", |q| q.iter().map(|x| x * x).sum::<f64>() > 1e-3)
+}
