@@ -68,3 +68,59 @@ pub enum GeomError {
         what: &'static str,
     },
 }
+
+/// Why a bounding volume could not be built from a point set (RTR4 §22.3).
+#[derive(Clone, Debug, PartialEq, Error)]
+pub enum BoundError {
+    /// The point set was empty (a mesh with no referenced vertex counts as empty).
+    #[error("cannot bound an empty point set")]
+    Empty,
+    /// A point had a NaN or infinite coordinate.
+    #[error("point {index} has a NaN or infinite coordinate")]
+    NonFinite {
+        /// Index of the first offending point.
+        index: usize,
+    },
+    /// More points than the `u32` indices of the hull and k-DOP records can name.
+    #[error("too many points ({got}); at most u32::MAX are supported")]
+    TooMany {
+        /// How many were given.
+        got: usize,
+    },
+    /// A finite input whose bounding volume overflows the precision (coordinates near the
+    /// largest finite value, whose extents or squared distances are infinite).
+    #[error("the bounding volume overflows {precision}: coordinates too large")]
+    Overflow {
+        /// `"f32"` or `"f64"`.
+        precision: &'static str,
+    },
+}
+
+/// Why a triangle mesh could not be built from vertex and index arrays.
+#[derive(Clone, Debug, PartialEq, Error)]
+pub enum MeshError {
+    /// A vertex had a NaN or infinite coordinate.
+    #[error("vertex {index} has a NaN or infinite coordinate")]
+    NonFiniteVertex {
+        /// Index of the first offending vertex.
+        index: usize,
+    },
+    /// A triangle referenced a vertex that does not exist.
+    #[error(
+        "triangle {triangle} references vertex {index}, but there are only {vertices} vertices"
+    )]
+    IndexOutOfRange {
+        /// Index of the first offending triangle.
+        triangle: usize,
+        /// The bad vertex index.
+        index: u64,
+        /// How many vertices the mesh has.
+        vertices: usize,
+    },
+    /// More vertices than `u32` indices can address.
+    #[error("too many vertices ({got}); at most u32::MAX are supported")]
+    TooManyVertices {
+        /// How many were given.
+        got: usize,
+    },
+}

@@ -38,8 +38,9 @@
 
 pub mod error;
 pub mod exact;
+pub mod mesh;
 
-pub use error::GeomError;
+pub use error::{BoundError, GeomError, MeshError};
 
 /// The answer of a classification test (plane/box, frustum/volume): which side a volume lies.
 ///
@@ -73,9 +74,10 @@ pub mod f32 {
     }
 
     pub mod batch;
+    pub mod bound;
     pub mod geom;
     pub mod query;
-    pub use crate::{Classification, GeomError};
+    pub use crate::{BoundError, Classification, GeomError};
 }
 
 /// Double precision: every type and test with `Real = f64` and `Vec3 = glam::DVec3`.
@@ -96,7 +98,8 @@ pub mod f64 {
     }
 
     pub mod batch;
+    pub mod bound;
     pub mod geom;
     pub mod query;
-    pub use crate::{Classification, GeomError};
+    pub use crate::{BoundError, Classification, GeomError};
 }
