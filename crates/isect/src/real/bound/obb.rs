@@ -1,8 +1,29 @@
 //! Oriented bounding boxes (RTR4 §22.3.4).
+//!
+//! Every construction here picks three orthonormal axes by some heuristic or search, then
+//! makes one final pass over **all** points that fixes the centre and the half-extents along
+//! those axes. The fitting is approximate (it decides only how good the box is); the final pass
+//! is exact: the stored axes are re-orthonormalized first, then the extents are computed with a
+//! bound on their rounding error and rounded outward, so every input point `p` satisfies
+//! `|(p − c)·a_i| ≤ h_i` in exact rational arithmetic on the stored `c`, `a_i` and `h_i`.
+//!
+//! Axis components smaller than 2⁻⁴⁰ are flushed to zero before the final pass. A point set
+//! whose coordinates are all equal along some world axis (the flat meshes with `z = 0`) thus
+//! gets a box with a half-extent of exactly zero along that axis whenever the fit finds the
+//! plane's normal (every method here does); a flat set in a tilted plane gets a half-extent of
+//! a few ulps along the normal, since no stored axis is exactly normal to such a plane.
+//!
+//! Quality is compared by surface area (RTR4 §22.4: a box's chance of being hit by a random ray
+//! is proportional to its area), except for [`tight`], which minimizes volume.
+//!
+//! All internal fitting runs in `f64` in both twins; only the final pass runs in the twin's
+//! precision (with its error bound).
 
-use super::super::geom::Obb;
-use super::super::Vec3;
+use super::super::geom::{Kdop, Obb};
+use super::super::{to_f64x3, Real, Vec3};
+use super::hull::{quickhull, Hull};
 use super::BoundError;
+use glam::DVec3;
 
 /// An OBB construction, by name.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -50,8 +71,1628 @@ impl ObbMethod {
     }
 }
 
+/// What a tight-box search minimizes (RTR4 §22.4).
+///
+/// Ties (for instance every box of a flat set has volume zero) are broken by the other
+/// measure, so the least-volume box of a flat set is its least-area rectangle.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum ObbCriterion {
+    /// Volume: a random point's chance of being inside.
+    Volume,
+    /// Surface area: a random ray's chance of hitting the box.
+    Area,
+}
+
 /// The OBB of `points` by `method`.
+///
+/// Dispatches to [`pca`], [`pca_hull`], [`dito14`], [`dito26`], [`fast`] and [`tight`]; see
+/// each for its quality and cost. Containment is exact for every method (module docs). Errors:
+/// [`BoundError::Empty`] for no points, [`BoundError::NonFinite`] for the first point with a
+/// NaN or infinite coordinate, [`BoundError::Overflow`] when the box's centre or extents do
+/// not fit the precision (coordinates near the largest finite value). RTR4 §22.3.4.
 pub fn obb(points: &[Vec3], method: ObbMethod) -> Result<Obb, BoundError> {
-    let _ = (points, method);
-    unimplemented!("SKELETON")
+    match method {
+        ObbMethod::Pca => pca(points),
+        ObbMethod::PcaHull => pca_hull(points),
+        ObbMethod::Dito14 => dito14(points),
+        ObbMethod::Dito26 => dito26(points),
+        ObbMethod::Fast => fast(points),
+        ObbMethod::Tight => tight(points),
+    }
+}
+
+// =============================================================================================
+// Input scan and the exact final pass.
+
+/// The precision's name, for [`BoundError::Overflow`].
+const PRECISION: &str = if Real::EPSILON > 1e-10 { "f32" } else { "f64" };
+
+/// Axis components below this are flushed to zero (so axis-aligned flat sets get a zero
+/// half-extent, and no product with an axis component can underflow: see [`TINY`]).
+const AXIS_SNAP: f64 = 9.094947017729282e-13; // 2^-40
+
+/// Products of an axis component of at least [`AXIS_SNAP`] with a coordinate difference of
+/// at least this are normal numbers (2⁻⁸⁰ in `f32`, 2⁻⁹¹⁸ in `f64`: `MIN_POSITIVE / ε²`).
+const TINY: Real = Real::MIN_POSITIVE / (Real::EPSILON * Real::EPSILON);
+
+/// Coordinates (and reference coordinates) of at least this magnitude, or zero, have
+/// differences that are zero or at least [`TINY`] (2⁻⁵⁷ in `f32`, 2⁻⁸⁶⁶ in `f64`).
+const TINY_COORD: Real = TINY / Real::EPSILON;
+
+/// The AABB of the input and whether any coordinate is tiny but non-zero (products with such
+/// a coordinate may underflow, which the final pass's error bound must then cover).
+#[derive(Clone, Copy, Debug)]
+struct Scan {
+    lo: Vec3,
+    hi: Vec3,
+    tiny: bool,
+}
+
+/// Checks the input (empty, non-finite) and computes its AABB.
+fn scan(points: &[Vec3]) -> Result<Scan, BoundError> {
+    if points.is_empty() {
+        return Err(BoundError::Empty);
+    }
+    let mut lo = Vec3::splat(Real::INFINITY);
+    let mut hi = Vec3::splat(Real::NEG_INFINITY);
+    // `p * 0` is NaN exactly when `p` has a NaN or infinite coordinate.
+    let mut nan = Vec3::ZERO;
+    // Least non-zero magnitude of any coordinate.
+    let mut least = Vec3::splat(Real::INFINITY);
+    for &p in points {
+        lo = lo.min(p);
+        hi = hi.max(p);
+        nan += p * 0.0;
+        let a = p.abs();
+        least = least.min(Vec3::select(
+            a.cmpeq(Vec3::ZERO),
+            Vec3::splat(Real::INFINITY),
+            a,
+        ));
+    }
+    if !nan.is_finite() {
+        if let Some(i) = points.iter().position(|p| !p.is_finite()) {
+            return Err(BoundError::NonFinite { index: i });
+        }
+    }
+    Ok(Scan {
+        lo,
+        hi,
+        tiny: least.min_element() < TINY_COORD,
+    })
+}
+
+#[inline(always)]
+fn d3(v: Vec3) -> DVec3 {
+    let a = to_f64x3(v);
+    DVec3::new(a[0], a[1], a[2])
+}
+
+#[inline(always)]
+fn r3(v: DVec3) -> Vec3 {
+    Vec3::new(v.x as Real, v.y as Real, v.z as Real)
+}
+
+/// A unit vector perpendicular to the unit vector `n`.
+fn any_perp(n: DVec3) -> DVec3 {
+    let a = n.abs();
+    let r = if a.x <= a.y && a.x <= a.z {
+        DVec3::new(0.0, -n.z, n.y)
+    } else if a.y <= a.z {
+        DVec3::new(-n.z, 0.0, n.x)
+    } else {
+        DVec3::new(-n.y, n.x, 0.0)
+    };
+    let l = r.length();
+    if l > 0.0 && l.is_finite() {
+        r / l
+    } else {
+        DVec3::X
+    }
+}
+
+fn snap(v: DVec3) -> DVec3 {
+    let f = |x: f64| if x.abs() < AXIS_SNAP { 0.0 } else { x };
+    let s = DVec3::new(f(v.x), f(v.y), f(v.z));
+    let l = s.length();
+    if l > 0.0 && l.is_finite() {
+        s / l
+    } else {
+        DVec3::X
+    }
+}
+
+/// Unit, mutually orthogonal axes close to `axes` (Gram–Schmidt from `axes[0]`, then
+/// `axes[1]`; the third is their cross product), with tiny components flushed to zero.
+fn orthonormalize(axes: [DVec3; 3]) -> [DVec3; 3] {
+    let a0 = {
+        let l = axes[0].length();
+        if l > 0.0 && l.is_finite() {
+            snap(axes[0] / l)
+        } else {
+            DVec3::X
+        }
+    };
+    let mut a1 = axes[1] - a0 * a0.dot(axes[1]);
+    let l1 = a1.length();
+    a1 = if l1 > 1e-9 * axes[1].length() && l1.is_finite() && l1 > 0.0 {
+        a1 / l1
+    } else {
+        any_perp(a0)
+    };
+    let a1 = snap(a1);
+    let a1 = snap(a1 - a0 * a0.dot(a1));
+    let a2 = snap(a0.cross(a1));
+    [a0, a1, a2]
+}
+
+/// The stored box and, for each axis, the indices of a point at its lower and upper end.
+struct Final {
+    obb: Obb,
+    lo_idx: [usize; 3],
+    hi_idx: [usize; 3],
+    /// Full lengths along the axes (as fitted, before the outward rounding).
+    len: DVec3,
+}
+
+/// Rounds a non-negative `f64` up to the twin's precision.
+#[inline]
+fn round_up(x: f64) -> Real {
+    let r = x as Real;
+    if (r as f64) < x {
+        r.next_up()
+    } else {
+        r
+    }
+}
+
+/// Running extremes of the projections `s = R (p − o)` over blocks of points, with the index
+/// of a point at each end: a block is searched for the index only when its own extremes beat
+/// the running ones (rare after the first blocks), so the inner loop is branch-free.
+fn project_extremes(
+    points: &[Vec3],
+    o: Vec3,
+    a: &[Vec3; 3],
+) -> (Vec3, Vec3, [usize; 3], [usize; 3]) {
+    let rx = Vec3::new(a[0].x, a[1].x, a[2].x);
+    let ry = Vec3::new(a[0].y, a[1].y, a[2].y);
+    let rz = Vec3::new(a[0].z, a[1].z, a[2].z);
+    let proj = |p: Vec3| {
+        let d = p - o;
+        rx * d.x + ry * d.y + rz * d.z
+    };
+    let mut lo_idx = [0usize; 3];
+    let mut hi_idx = [0usize; 3];
+    let mut vlo = Vec3::splat(Real::INFINITY);
+    let mut vhi = Vec3::splat(Real::NEG_INFINITY);
+    const B: usize = 64;
+    for (bi, block) in points.chunks(B).enumerate() {
+        let mut blo = Vec3::splat(Real::INFINITY);
+        let mut bhi = Vec3::splat(Real::NEG_INFINITY);
+        for &p in block {
+            let s = proj(p);
+            blo = blo.min(s);
+            bhi = bhi.max(s);
+        }
+        if blo.cmplt(vlo).any() || bhi.cmpgt(vhi).any() {
+            for k in 0..3 {
+                if blo[k] < vlo[k] {
+                    vlo[k] = blo[k];
+                    if let Some(i) = block.iter().position(|&p| proj(p)[k] == blo[k]) {
+                        lo_idx[k] = bi * B + i;
+                    }
+                }
+                if bhi[k] > vhi[k] {
+                    vhi[k] = bhi[k];
+                    if let Some(i) = block.iter().position(|&p| proj(p)[k] == bhi[k]) {
+                        hi_idx[k] = bi * B + i;
+                    }
+                }
+            }
+        }
+    }
+    (vlo, vhi, lo_idx, hi_idx)
+}
+
+/// The exact final pass: the box with (re-orthonormalized) `axes` around all `points`.
+///
+/// The pass computes `s = (p − o)·a_k` in the twin's precision, `o` the AABB's centre rounded
+/// to the twin (so the error scales with the box, not with the distance to the origin). Its
+/// error is at most `5u·Σ_j D_j |a_kj|` (`D_j` the largest `|p_j − o_j|` as rounded, `u` the
+/// unit roundoff), plus a few of the smallest subnormals when a coordinate is tiny
+/// (underflow). The centre `c` is rounded to the twin and `(c − o)·a_k` computed in `f64` with
+/// its own bound. Each half-extent is the larger reach plus both bounds, inflated for the
+/// `f64` arithmetic and rounded up, so containment holds exactly. A coordinate that is the
+/// same for every point and an axis along it give exactly zero error, hence a zero
+/// half-extent for flat axis-aligned input.
+fn finalize(points: &[Vec3], sc: &Scan, axes: [DVec3; 3]) -> Result<Final, BoundError> {
+    let overflow = BoundError::Overflow {
+        precision: PRECISION,
+    };
+    let ax = orthonormalize(axes);
+    let a = [r3(ax[0]), r3(ax[1]), r3(ax[2])];
+    let o = r3((d3(sc.lo) + d3(sc.hi)) * 0.5);
+    if !o.is_finite() {
+        return Err(overflow);
+    }
+    let (vlo, vhi, lo_idx, hi_idx) = project_extremes(points, o, &a);
+    if !(vlo.is_finite() && vhi.is_finite()) {
+        return Err(overflow);
+    }
+    let dmax = d3((sc.lo - o).abs().max((sc.hi - o).abs()));
+    let od = d3(o);
+    let o_tiny = (0..3).any(|j| od[j] != 0.0 && od[j].abs() < TINY_COORD as f64);
+    let tiny = sc.tiny || o_tiny;
+    let u = Real::EPSILON as f64 * 0.5;
+    let sub = Real::from_bits(1) as f64;
+    let e64 = f64::EPSILON * 0.5;
+    let af = [d3(a[0]), d3(a[1]), d3(a[2])];
+    // Centre: o + Σ a_k · mid_k.
+    let mut cf = od;
+    for k in 0..3 {
+        cf += af[k] * (0.5 * vlo[k] as f64 + 0.5 * vhi[k] as f64);
+    }
+    let c = r3(cf);
+    if !c.is_finite() {
+        return Err(overflow);
+    }
+    let cd = d3(c);
+    let c_tiny = (0..3).any(|j| cd[j] != 0.0 && cd[j].abs() < TINY_COORD as f64);
+    let tiny_t = tiny || c_tiny;
+    let co = cd - od; // c − o, rounded in f64 (error ≤ e64 |c − o| per component)
+    let mut half = [0.0 as Real; 3];
+    for k in 0..3 {
+        let e_pass = 5.0 * u * dmax.dot(af[k].abs()) + if tiny { 4.0 * sub } else { 0.0 };
+        let t = co.dot(af[k]);
+        let e_t = 5.0 * e64 * co.abs().dot(af[k].abs())
+            + if tiny_t { 4.0 * f64::from_bits(1) } else { 0.0 };
+        let reach = (vhi[k] as f64 - t).max(t - vlo[k] as f64).max(0.0);
+        let need = (reach + e_pass + e_t) * (1.0 + 8.0 * e64);
+        let h = round_up(need);
+        if !h.is_finite() || !need.is_finite() {
+            return Err(overflow);
+        }
+        half[k] = h;
+    }
+    let len = d3(vhi) - d3(vlo);
+    Ok(Final {
+        obb: Obb {
+            center: c,
+            axes: a,
+            half: Vec3::new(half[0], half[1], half[2]),
+        },
+        lo_idx,
+        hi_idx,
+        len,
+    })
+}
+
+/// The box of the AABB (identity axes), exact.
+fn aabb_box(points: &[Vec3], sc: &Scan) -> Result<Obb, BoundError> {
+    Ok(finalize(points, sc, [DVec3::X, DVec3::Y, DVec3::Z])?.obb)
+}
+
+// =============================================================================================
+// Scores: (primary, tie-break).
+
+type Score = (f64, f64);
+
+#[inline]
+fn score_of(len: DVec3, crit: ObbCriterion) -> Score {
+    let v = len.x * len.y * len.z;
+    let a = len.x * len.y + len.y * len.z + len.z * len.x;
+    match crit {
+        ObbCriterion::Volume => (v, a),
+        ObbCriterion::Area => (a, v),
+    }
+}
+
+#[inline]
+fn less(a: Score, b: Score) -> bool {
+    a.0 < b.0 || (a.0 == b.0 && a.1 < b.1)
+}
+
+/// `a` improves on `b` by more than a relative `1e-12` (so local searches terminate).
+#[inline]
+fn improves(a: Score, b: Score) -> bool {
+    a.0 < b.0 - 1e-12 * b.0.abs() || (a.0 <= b.0 && a.1 < b.1 - 1e-12 * b.1.abs())
+}
+
+/// Lengths of the box with `axes` around `pts`.
+fn lengths(pts: &[DVec3], axes: &[DVec3; 3]) -> DVec3 {
+    let mut lo = DVec3::splat(f64::INFINITY);
+    let mut hi = DVec3::splat(f64::NEG_INFINITY);
+    let (rx, ry, rz) = (
+        DVec3::new(axes[0].x, axes[1].x, axes[2].x),
+        DVec3::new(axes[0].y, axes[1].y, axes[2].y),
+        DVec3::new(axes[0].z, axes[1].z, axes[2].z),
+    );
+    for &p in pts {
+        let s = rx * p.x + ry * p.y + rz * p.z;
+        lo = lo.min(s);
+        hi = hi.max(s);
+    }
+    if pts.is_empty() {
+        DVec3::ZERO
+    } else {
+        hi - lo
+    }
+}
+
+fn score_axes(pts: &[DVec3], axes: &[DVec3; 3], crit: ObbCriterion) -> Score {
+    score_of(lengths(pts, axes), crit)
+}
+
+// =============================================================================================
+// A robust symmetric 3×3 eigen-solver (cyclic Jacobi).
+
+/// Eigenvectors of the symmetric matrix `m` (columns of an orthonormal matrix), sorted by
+/// decreasing eigenvalue. Cyclic Jacobi rotations: unconditionally convergent, exact on
+/// repeated eigenvalues (any orthonormal basis of the eigenspace), fine on rank-deficient
+/// matrices (flat and collinear sets).
+fn sym_eigen(m: [[f64; 3]; 3]) -> [DVec3; 3] {
+    let mut a = m;
+    let mut v = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
+    let scale: f64 = a.iter().flatten().map(|x| x.abs()).fold(0.0, f64::max);
+    if !(scale > 0.0) || !scale.is_finite() {
+        return [DVec3::X, DVec3::Y, DVec3::Z];
+    }
+    for _sweep in 0..64 {
+        let off = a[0][1] * a[0][1] + a[0][2] * a[0][2] + a[1][2] * a[1][2];
+        if off <= (1e-34 * scale) * scale {
+            break;
+        }
+        for &(p, q) in &[(0usize, 1usize), (0, 2), (1, 2)] {
+            let apq = a[p][q];
+            if apq == 0.0 {
+                continue;
+            }
+            let theta = (a[q][q] - a[p][p]) / (2.0 * apq);
+            let t = if theta.abs() > 1e150 {
+                0.5 / theta
+            } else {
+                theta.signum() / (theta.abs() + (theta * theta + 1.0).sqrt())
+            };
+            let c = 1.0 / (t * t + 1.0).sqrt();
+            let s = t * c;
+            // A ← JᵀAJ with J the rotation in the (p, q) plane.
+            for k in 0..3 {
+                let akp = a[k][p];
+                let akq = a[k][q];
+                a[k][p] = c * akp - s * akq;
+                a[k][q] = s * akp + c * akq;
+            }
+            for k in 0..3 {
+                let apk = a[p][k];
+                let aqk = a[q][k];
+                a[p][k] = c * apk - s * aqk;
+                a[q][k] = s * apk + c * aqk;
+            }
+            a[p][q] = 0.0;
+            a[q][p] = 0.0;
+            for row in v.iter_mut() {
+                let vp = row[p];
+                let vq = row[q];
+                row[p] = c * vp - s * vq;
+                row[q] = s * vp + c * vq;
+            }
+        }
+    }
+    let mut idx = [0usize, 1, 2];
+    idx.sort_by(|&i, &j| a[j][j].total_cmp(&a[i][i]));
+    let col = |j: usize| DVec3::new(v[0][j], v[1][j], v[2][j]);
+    [col(idx[0]), col(idx[1]), col(idx[2])]
+}
+
+/// A power-of-two scale that brings the largest coordinate near 1 (so squares and products
+/// neither overflow nor underflow in the moment sums).
+fn pow2_scale(max_abs: f64) -> f64 {
+    if !(max_abs > 0.0) || !max_abs.is_finite() {
+        return 1.0;
+    }
+    let e = max_abs.log2().floor() as i32;
+    2f64.powi(-e.clamp(-1000, 1000))
+}
+
+/// Covariance (scaled) of `pts` about their mean.
+fn covariance<I: Iterator<Item = DVec3> + Clone>(pts: I, s: f64) -> [[f64; 3]; 3] {
+    let mut n = 0.0;
+    let mut mean = DVec3::ZERO;
+    for p in pts.clone() {
+        mean += p * s;
+        n += 1.0;
+    }
+    if n == 0.0 {
+        return [[0.0; 3]; 3];
+    }
+    mean /= n;
+    let mut c = [[0.0; 3]; 3];
+    for p in pts {
+        let d = p * s - mean;
+        for i in 0..3 {
+            for j in i..3 {
+                c[i][j] += d[i] * d[j];
+            }
+        }
+    }
+    c[1][0] = c[0][1];
+    c[2][0] = c[0][2];
+    c[2][1] = c[1][2];
+    c
+}
+
+// =============================================================================================
+// PCA.
+
+/// The OBB whose axes are the principal components of the points (RTR4 §22.3.4).
+///
+/// The axes are the eigenvectors of the points' covariance matrix (computed in `f64` on
+/// power-of-two-scaled coordinates, eigenvectors by cyclic Jacobi); the box is then fitted to
+/// all points along them. Repeated eigenvalues (a cube's corners, a sphere) leave the axes
+/// within the eigenspace arbitrary but orthonormal; a flat set gets its plane's normal as the
+/// third axis, a collinear set its line as the first. Linear time, two passes plus the final
+/// one. Quality: often loose (RTR4 §22.3.4 cites area ratios around 1.1–1.3 to the tightest
+/// box); the fit is approximate, containment exact (module docs).
+pub fn pca(points: &[Vec3]) -> Result<Obb, BoundError> {
+    let sc = scan(points)?;
+    let s = pow2_scale(d3(sc.lo.abs().max(sc.hi.abs())).max_element());
+    let cov = covariance(points.iter().map(|&p| d3(p)), s);
+    let axes = sym_eigen(cov);
+    Ok(finalize(points, &sc, axes)?.obb)
+}
+
+// =============================================================================================
+// PCA of the hull surface (Gottschalk).
+
+/// The OBB whose axes are the principal components of the convex hull's surface (Gottschalk's
+/// method, RTR4 §22.3.4).
+///
+/// Computes the hull with [`quickhull`], then the covariance of the hull's surface as a
+/// uniform area density: each hull triangle contributes its exact second moment (area-weighted,
+/// integrated over the triangle), so interior points and clustered vertices no longer bias
+/// the axes. A flat set (hull of dimension 2) uses the polygon's area; a collinear set or a
+/// single point (no area) falls back to [`pca`] of the hull's vertices. The fit is approximate
+/// (quality like [`pca`], usually a little better); containment is exact (module docs). Time:
+/// the hull's, plus linear.
+pub fn pca_hull(points: &[Vec3]) -> Result<Obb, BoundError> {
+    scan(points)?;
+    let hull = quickhull(points)?;
+    pca_hull_of(points, &hull)
+}
+
+/// [`pca_hull`] with a hull the caller already has (RTR4 §22.3.4).
+///
+/// `hull` should be the convex hull of `points` (as [`quickhull`] returns it); it only steers
+/// the axes, so a wrong hull gives a looser box, never a box that misses a point: the box is
+/// fitted to every one of `points` and containment is exact.
+pub fn pca_hull_of(points: &[Vec3], hull: &Hull) -> Result<Obb, BoundError> {
+    let sc = scan(points)?;
+    let axes = if hull.vertices.is_empty() {
+        pca_axes_of(&points.iter().map(|&p| d3(p)).collect::<Vec<_>>())
+    } else {
+        hull_surface_axes(hull).unwrap_or_else(|| {
+            pca_axes_of(&hull.vertices.iter().map(|&v| d3(v)).collect::<Vec<_>>())
+        })
+    };
+    Ok(finalize(points, &sc, axes)?.obb)
+}
+
+fn pca_axes_of(pts: &[DVec3]) -> [DVec3; 3] {
+    let m = pts.iter().fold(0.0f64, |m, p| m.max(p.abs().max_element()));
+    sym_eigen(covariance(pts.iter().copied(), pow2_scale(m)))
+}
+
+/// Eigenvectors of the hull's surface covariance, or `None` when the hull has no area.
+fn hull_surface_axes(hull: &Hull) -> Option<[DVec3; 3]> {
+    let v: Vec<DVec3> = hull.vertices.iter().map(|&p| d3(p)).collect();
+    if v.is_empty() {
+        return None;
+    }
+    let m = v.iter().fold(0.0f64, |m, p| m.max(p.abs().max_element()));
+    let s = pow2_scale(m);
+    // Moments about a reference point (the vertex centroid), on scaled coordinates.
+    let r = v.iter().fold(DVec3::ZERO, |a, &p| a + p * s) / v.len() as f64;
+    let mut area = 0.0;
+    let mut m1 = DVec3::ZERO;
+    let mut m2 = [[0.0f64; 3]; 3];
+    for f in &hull.faces {
+        let get = |i: u32| v.get(i as usize).map(|&p| p * s - r);
+        let (Some(p), Some(q), Some(t)) = (get(f[0]), get(f[1]), get(f[2])) else {
+            continue;
+        };
+        let a = 0.5 * (q - p).cross(t - p).length();
+        if !(a > 0.0) || !a.is_finite() {
+            continue;
+        }
+        let sum = p + q + t;
+        area += a;
+        m1 += sum * (a / 3.0);
+        for i in 0..3 {
+            for j in i..3 {
+                m2[i][j] += a / 12.0 * (p[i] * p[j] + q[i] * q[j] + t[i] * t[j] + sum[i] * sum[j]);
+            }
+        }
+    }
+    if !(area > 0.0) {
+        return None;
+    }
+    let mu = m1 / area;
+    let mut c = [[0.0; 3]; 3];
+    for i in 0..3 {
+        for j in i..3 {
+            c[i][j] = m2[i][j] / area - mu[i] * mu[j];
+            c[j][i] = c[i][j];
+        }
+    }
+    Some(sym_eigen(c))
+}
+
+// =============================================================================================
+// Extremal points.
+
+/// For each of `K` directions, the indices of a point with the least and the greatest
+/// projection. Structure-of-arrays over the directions so the inner loop vectorizes; blocks
+/// of points are searched for an index only when they hold a new extreme.
+fn extremes<const K: usize>(points: &[Vec3], dirs: &[[Real; 3]; K]) -> [(usize, usize); K] {
+    let dx: [Real; K] = core::array::from_fn(|j| dirs[j][0]);
+    let dy: [Real; K] = core::array::from_fn(|j| dirs[j][1]);
+    let dz: [Real; K] = core::array::from_fn(|j| dirs[j][2]);
+    let mut lo = [Real::INFINITY; K];
+    let mut hi = [Real::NEG_INFINITY; K];
+    let mut out = [(0usize, 0usize); K];
+    let proj = |p: Vec3, j: usize| dx[j] * p.x + dy[j] * p.y + dz[j] * p.z;
+    const B: usize = 64;
+    for (bi, block) in points.chunks(B).enumerate() {
+        let mut blo = [Real::INFINITY; K];
+        let mut bhi = [Real::NEG_INFINITY; K];
+        for &p in block {
+            let (x, y, z) = (p.x, p.y, p.z);
+            for j in 0..K {
+                let s = dx[j] * x + dy[j] * y + dz[j] * z;
+                blo[j] = if s < blo[j] { s } else { blo[j] };
+                bhi[j] = if s > bhi[j] { s } else { bhi[j] };
+            }
+        }
+        let mut any = false;
+        for j in 0..K {
+            any |= (blo[j] < lo[j]) | (bhi[j] > hi[j]);
+        }
+        if !any {
+            continue;
+        }
+        for j in 0..K {
+            if blo[j] < lo[j] {
+                lo[j] = blo[j];
+                if let Some(i) = block.iter().position(|&p| proj(p, j) == blo[j]) {
+                    out[j].0 = bi * B + i;
+                }
+            }
+            if bhi[j] > hi[j] {
+                hi[j] = bhi[j];
+                if let Some(i) = block.iter().position(|&p| proj(p, j) == bhi[j]) {
+                    out[j].1 = bi * B + i;
+                }
+            }
+        }
+    }
+    out
+}
+
+/// The first `N` slab normals of the k-DOP as rows, padded to `K` with copies of the first.
+fn kdop_dirs<const N: usize, const K: usize>() -> [[Real; 3]; K] {
+    core::array::from_fn(|j| {
+        let n = Kdop::<N>::normal(if j < N { j } else { 0 });
+        [n.x, n.y, n.z]
+    })
+}
+
+// =============================================================================================
+// DiTO (Larsson & Källberg 2011).
+
+/// DiTO-14: the Larsson–Källberg ditetrahedron OBB with the 7 slab normals of the 14-DOP
+/// (RTR4 §22.3.4).
+///
+/// As the paper: extremal points along the 7 normals; the best box starts as the AABB; the
+/// base triangle joins the farthest extremal pair with the extremal point farthest from their
+/// line; the extremal points lowest and highest along its normal raise two tetrahedra on it;
+/// each of the seven triangles gives three candidate boxes (axes: an edge, the normal, their
+/// cross product), measured by surface area over the extremal points; the best is fitted to
+/// all points and kept only if its area beats the AABB's. Degenerate extremal sets fall back
+/// as in the paper: all coincident → the AABB; collinear → a box along their line; coplanar →
+/// the base triangle's three boxes only. Linear time; approximate fit (RTR4 and the paper
+/// quote a mean area ratio of about 1.08 to the tightest box); containment exact.
+pub fn dito14(points: &[Vec3]) -> Result<Obb, BoundError> {
+    dito::<7, 8>(points)
+}
+
+/// DiTO-26: as [`dito14`] with the 13 slab normals of the 26-DOP (RTR4 §22.3.4).
+///
+/// More extremal points: slightly tighter boxes on average for a slightly slower first pass.
+/// Approximate fit; containment exact.
+pub fn dito26(points: &[Vec3]) -> Result<Obb, BoundError> {
+    dito::<13, 16>(points)
+}
+
+fn dito<const N: usize, const K: usize>(points: &[Vec3]) -> Result<Obb, BoundError> {
+    let sc = scan(points)?;
+    let ex = extremes(points, &kdop_dirs::<N, K>());
+    let sel: Vec<DVec3> = ex[..N]
+        .iter()
+        .flat_map(|&(a, b)| [d3(points[a]), d3(points[b])])
+        .collect();
+    let aabb_len = d3(sc.hi) - d3(sc.lo);
+    let best = dito_axes(&sel, aabb_len, ObbCriterion::Area);
+    let axes = match best {
+        DitoAxes::Aabb => return aabb_box(points, &sc),
+        DitoAxes::Line(u) => {
+            let v = any_perp(u);
+            [u, v, u.cross(v)]
+        }
+        DitoAxes::Box(ax) => ax,
+    };
+    let f = finalize(points, &sc, axes)?;
+    if less(
+        score_of(aabb_len, ObbCriterion::Area),
+        score_of(d3(f.obb.half) * 2.0, ObbCriterion::Area),
+    ) {
+        aabb_box(points, &sc)
+    } else {
+        Ok(f.obb)
+    }
+}
+
+enum DitoAxes {
+    /// The extremal points coincide (or no candidate beat the AABB).
+    Aabb,
+    /// The extremal points are collinear along this unit direction.
+    Line(DVec3),
+    /// The best axes and their score over the extremal points.
+    Box([DVec3; 3]),
+}
+
+fn normalize_or_zero(v: DVec3) -> DVec3 {
+    let l = v.length();
+    if l > 0.0 && l.is_finite() {
+        v / l
+    } else {
+        DVec3::ZERO
+    }
+}
+
+/// The paper's candidate evaluation for one triangle: normal `n`, edge directions `e`.
+fn dito_triangle(
+    sel: &[DVec3],
+    n: DVec3,
+    e: [DVec3; 3],
+    crit: ObbCriterion,
+    best: &mut Score,
+    best_axes: &mut Option<[DVec3; 3]>,
+    all: Option<&mut Vec<(Score, [DVec3; 3])>>,
+) {
+    if n == DVec3::ZERO {
+        return;
+    }
+    let (mut nlo, mut nhi) = (f64::INFINITY, f64::NEG_INFINITY);
+    for &p in sel {
+        let s = p.dot(n);
+        nlo = nlo.min(s);
+        nhi = nhi.max(s);
+    }
+    let mut all = all;
+    for &ei in &e {
+        if ei == DVec3::ZERO {
+            continue;
+        }
+        let m = normalize_or_zero(ei.cross(n));
+        if m == DVec3::ZERO {
+            continue;
+        }
+        let (mut elo, mut ehi, mut mlo, mut mhi) = (
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+        );
+        for &p in sel {
+            let a = p.dot(ei);
+            let b = p.dot(m);
+            elo = elo.min(a);
+            ehi = ehi.max(a);
+            mlo = mlo.min(b);
+            mhi = mhi.max(b);
+        }
+        let s = score_of(DVec3::new(ehi - elo, nhi - nlo, mhi - mlo), crit);
+        if let Some(v) = all.as_deref_mut() {
+            v.push((s, [ei, n, m]));
+        }
+        if less(s, *best) {
+            *best = s;
+            *best_axes = Some([ei, n, m]);
+        }
+    }
+}
+
+/// The DiTO search over the extremal points `sel` (pairs `[min_i, max_i]` interleaved).
+fn dito_axes(sel: &[DVec3], aabb_len: DVec3, crit: ObbCriterion) -> DitoAxes {
+    dito_axes_all(sel, aabb_len, crit, None)
+}
+
+fn dito_axes_all(
+    sel: &[DVec3],
+    aabb_len: DVec3,
+    crit: ObbCriterion,
+    all: Option<&mut Vec<(Score, [DVec3; 3])>>,
+) -> DitoAxes {
+    let mut all = all;
+    let scale = aabb_len.max_element();
+    let eps = scale * (Real::EPSILON as f64) * 16.0;
+    if sel.len() < 2 || !(scale > 0.0) {
+        return DitoAxes::Aabb;
+    }
+    // Farthest pair among the slab pairs.
+    let (mut p0, mut p1, mut dmax) = (sel[0], sel[1], -1.0);
+    for pair in sel.chunks_exact(2) {
+        let d = (pair[0] - pair[1]).length_squared();
+        if d > dmax {
+            dmax = d;
+            p0 = pair[0];
+            p1 = pair[1];
+        }
+    }
+    if dmax.sqrt() <= eps {
+        return DitoAxes::Aabb;
+    }
+    let e0 = (p0 - p1) / dmax.sqrt();
+    // Farthest point from the line p0 + t e0.
+    let (mut p2, mut d2) = (p0, -1.0);
+    for &q in sel {
+        let w = q - p0;
+        let d = (w - e0 * w.dot(e0)).length_squared();
+        if d > d2 {
+            d2 = d;
+            p2 = q;
+        }
+    }
+    if d2.sqrt() <= eps {
+        return DitoAxes::Line(e0);
+    }
+    let e1 = normalize_or_zero(p1 - p2);
+    let e2 = normalize_or_zero(p2 - p0);
+    let n = normalize_or_zero(e1.cross(e0));
+    let mut best = score_of(aabb_len, crit);
+    let mut best_axes = None;
+    dito_triangle(
+        sel,
+        n,
+        [e0, e1, e2],
+        crit,
+        &mut best,
+        &mut best_axes,
+        all.as_deref_mut(),
+    );
+    // The two tetrahedra.
+    let tri = p0.dot(n);
+    let (mut q0, mut q1, mut hi, mut lo) = (p0, p0, f64::NEG_INFINITY, f64::INFINITY);
+    for &q in sel {
+        let s = q.dot(n);
+        if s > hi {
+            hi = s;
+            q0 = q;
+        }
+        if s < lo {
+            lo = s;
+            q1 = q;
+        }
+    }
+    for (q, ok) in [(q0, hi - tri > eps), (q1, tri - lo > eps)] {
+        if !ok {
+            continue;
+        }
+        let f0 = normalize_or_zero(q - p0);
+        let f1 = normalize_or_zero(q - p1);
+        let f2 = normalize_or_zero(q - p2);
+        let n0 = normalize_or_zero(f1.cross(e0));
+        let n1 = normalize_or_zero(f2.cross(e1));
+        let n2 = normalize_or_zero(f0.cross(e2));
+        dito_triangle(
+            sel,
+            n0,
+            [e0, f1, f0],
+            crit,
+            &mut best,
+            &mut best_axes,
+            all.as_deref_mut(),
+        );
+        dito_triangle(
+            sel,
+            n1,
+            [e1, f2, f1],
+            crit,
+            &mut best,
+            &mut best_axes,
+            all.as_deref_mut(),
+        );
+        dito_triangle(
+            sel,
+            n2,
+            [e2, f0, f2],
+            crit,
+            &mut best,
+            &mut best_axes,
+            all.as_deref_mut(),
+        );
+    }
+    match best_axes {
+        Some(ax) => DitoAxes::Box(ax),
+        None => DitoAxes::Aabb,
+    }
+}
+
+// =============================================================================================
+// 2-D hulls and rotating calipers.
+
+#[inline]
+fn cross2(o: [f64; 2], a: [f64; 2], b: [f64; 2]) -> f64 {
+    (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0])
+}
+
+/// Counter-clockwise convex hull (Andrew's monotone chain) of `pts`, collinear points
+/// dropped; `pts` is sorted in place. Fewer than 3 points come back when the set is collinear.
+fn hull2(pts: &mut [[f64; 2]], out: &mut Vec<[f64; 2]>) {
+    out.clear();
+    pts.sort_unstable_by(|a, b| a[0].total_cmp(&b[0]).then(a[1].total_cmp(&b[1])));
+    let mut n = 0;
+    for i in 0..pts.len() {
+        if n == 0 || pts[i] != pts[n - 1] {
+            pts[n] = pts[i];
+            n += 1;
+        }
+    }
+    let pts = &pts[..n];
+    if n < 3 {
+        out.extend_from_slice(pts);
+        return;
+    }
+    for &p in pts {
+        while out.len() >= 2 && cross2(out[out.len() - 2], out[out.len() - 1], p) <= 0.0 {
+            out.pop();
+        }
+        out.push(p);
+    }
+    let t = out.len() + 1;
+    for &p in pts.iter().rev().skip(1) {
+        while out.len() >= t && cross2(out[out.len() - 2], out[out.len() - 1], p) <= 0.0 {
+            out.pop();
+        }
+        out.push(p);
+    }
+    out.pop();
+}
+
+/// The best rectangle around the convex CCW polygon `p` for a box whose third length is `h`:
+/// its score and the unit direction of one side. The optimum of `ab·h` and of
+/// `ab + h(a + b)` over orientations has a side flush with a polygon edge (both are
+/// log-concave in the angle between two such orientations), so the edges are enough; the
+/// calipers visit them in linear time.
+fn calipers(p: &[[f64; 2]], h: f64, crit: ObbCriterion) -> (Score, [f64; 2]) {
+    let m = p.len();
+    if m == 0 {
+        return (score_of(DVec3::new(0.0, 0.0, h), crit), [1.0, 0.0]);
+    }
+    if m < 3 {
+        let d = [p[m - 1][0] - p[0][0], p[m - 1][1] - p[0][1]];
+        let l = (d[0] * d[0] + d[1] * d[1]).sqrt();
+        let dir = if l > 0.0 {
+            [d[0] / l, d[1] / l]
+        } else {
+            [1.0, 0.0]
+        };
+        return (score_of(DVec3::new(l, 0.0, h), crit), dir);
+    }
+    let dot = |a: [f64; 2], b: [f64; 2]| a[0] * b[0] + a[1] * b[1];
+    let edge = |i: usize| {
+        let a = p[i];
+        let b = p[(i + 1) % m];
+        let d = [b[0] - a[0], b[1] - a[1]];
+        let l = (d[0] * d[0] + d[1] * d[1]).sqrt();
+        if l > 0.0 {
+            [d[0] / l, d[1] / l]
+        } else {
+            [1.0, 0.0]
+        }
+    };
+    let e = edge(0);
+    let nrm = [-e[1], e[0]];
+    let arg = |f: &dyn Fn(usize) -> f64| {
+        let mut best = 0;
+        for i in 1..m {
+            if f(i) > f(best) {
+                best = i;
+            }
+        }
+        best
+    };
+    let mut jmax = arg(&|i| dot(p[i], e));
+    let mut jmin = arg(&|i| -dot(p[i], e));
+    let mut kn = arg(&|i| dot(p[i], nrm));
+    let mut best = (score_of(DVec3::splat(f64::INFINITY), crit), e);
+    for i in 0..m {
+        let e = edge(i);
+        let nrm = [-e[1], e[0]];
+        let mut steps = 0;
+        while steps < m && dot(p[(jmax + 1) % m], e) >= dot(p[jmax], e) {
+            jmax = (jmax + 1) % m;
+            steps += 1;
+        }
+        steps = 0;
+        while steps < m && dot(p[(jmin + 1) % m], e) <= dot(p[jmin], e) {
+            jmin = (jmin + 1) % m;
+            steps += 1;
+        }
+        steps = 0;
+        while steps < m && dot(p[(kn + 1) % m], nrm) >= dot(p[kn], nrm) {
+            kn = (kn + 1) % m;
+            steps += 1;
+        }
+        let a = dot(p[jmax], e) - dot(p[jmin], e);
+        let b = dot(p[kn], nrm) - dot(p[i], nrm);
+        let s = score_of(DVec3::new(a, b, h), crit);
+        if less(s, best.0) {
+            best = (s, e);
+        }
+    }
+    best
+}
+
+/// Scratch buffers for the 2-D steps.
+#[derive(Default)]
+struct Scratch {
+    proj: Vec<[f64; 2]>,
+    hull: Vec<[f64; 2]>,
+}
+
+/// Projects `pts` on the plane spanned by the unit, orthogonal `u` and `v` and returns the
+/// 2-D hull in `sc.hull`; also returns the extent along `w`. Points strictly inside the
+/// octagon of the eight extremes in the directions `x`, `y`, `x ± y` are dropped before the
+/// sort (Akl–Toussaint).
+fn project_hull(pts: &[DVec3], u: DVec3, v: DVec3, w: DVec3, sc: &mut Scratch) -> f64 {
+    sc.proj.clear();
+    let (mut wlo, mut whi) = (f64::INFINITY, f64::NEG_INFINITY);
+    let mut ext = [[0.0f64; 2]; 8];
+    let mut extv = [f64::NEG_INFINITY; 8];
+    for &p in pts {
+        let q = [p.dot(u), p.dot(v)];
+        let s = p.dot(w);
+        wlo = wlo.min(s);
+        whi = whi.max(s);
+        let keys = [
+            q[0],
+            -q[0],
+            q[1],
+            -q[1],
+            q[0] + q[1],
+            -q[0] - q[1],
+            q[0] - q[1],
+            q[1] - q[0],
+        ];
+        for k in 0..8 {
+            if keys[k] > extv[k] {
+                extv[k] = keys[k];
+                ext[k] = q;
+            }
+        }
+        sc.proj.push(q);
+    }
+    if pts.is_empty() {
+        sc.hull.clear();
+        return 0.0;
+    }
+    if sc.proj.len() > 32 {
+        // The octagon, counter-clockwise: +x, +x+y, +y, −x+y, −x, −x−y, −y, +x−y.
+        let oct = [
+            ext[0], ext[4], ext[2], ext[7], ext[1], ext[5], ext[3], ext[6],
+        ];
+        let mut poly = [[0.0f64; 2]; 8];
+        let mut n = 0;
+        for &q in &oct {
+            if n == 0 || q != poly[n - 1] {
+                poly[n] = q;
+                n += 1;
+            }
+        }
+        while n > 1 && poly[n - 1] == poly[0] {
+            n -= 1;
+        }
+        if n >= 3 {
+            let poly = &poly[..n];
+            sc.proj.retain(|&q| {
+                for i in 0..n {
+                    if cross2(poly[i], poly[(i + 1) % n], q) <= 0.0 {
+                        return true;
+                    }
+                }
+                false
+            });
+            sc.proj.extend_from_slice(poly);
+        }
+    }
+    let mut proj = std::mem::take(&mut sc.proj);
+    hull2(&mut proj, &mut sc.hull);
+    sc.proj = proj;
+    whi - wlo
+}
+
+/// The best rotation of the box about its axis `k` (exact over rotations about that axis, by
+/// calipers on the projected hull): the new score and axes.
+fn rotate_about(
+    pts: &[DVec3],
+    axes: &[DVec3; 3],
+    k: usize,
+    crit: ObbCriterion,
+    sc: &mut Scratch,
+) -> (Score, [DVec3; 3]) {
+    let w = axes[k];
+    let u0 = axes[(k + 1) % 3];
+    let v0 = axes[(k + 2) % 3];
+    let h = project_hull(pts, u0, v0, w, sc);
+    let (s, e) = calipers(&sc.hull, h, crit);
+    let u = u0 * e[0] + v0 * e[1];
+    let v = v0 * e[0] - u0 * e[1];
+    let mut out = *axes;
+    out[(k + 1) % 3] = u;
+    out[(k + 2) % 3] = v;
+    (s, out)
+}
+
+/// Coordinate descent over rotations about the box's own axes, each step exact (calipers),
+/// until no axis improves.
+fn descend(
+    pts: &[DVec3],
+    axes: [DVec3; 3],
+    crit: ObbCriterion,
+    sc: &mut Scratch,
+    max_steps: usize,
+) -> (Score, [DVec3; 3]) {
+    let mut axes = orthonormalize(axes);
+    let mut best = score_axes(pts, &axes, crit);
+    let mut stale = 0;
+    let mut k = 0;
+    for _ in 0..max_steps {
+        let (s, a) = rotate_about(pts, &axes, k, crit, sc);
+        if improves(s, best) {
+            best = s;
+            axes = orthonormalize(a);
+            stale = 0;
+        } else {
+            stale += 1;
+            if stale >= 3 {
+                break;
+            }
+        }
+        k = (k + 1) % 3;
+    }
+    (best, axes)
+}
+
+/// The box with axes `axes` rotated by the rotation vector `w` (Rodrigues).
+fn rotated(axes: &[DVec3; 3], w: DVec3) -> [DVec3; 3] {
+    let t = w.length();
+    if !(t > 0.0) {
+        return *axes;
+    }
+    let k = w / t;
+    let (s, c) = t.sin_cos();
+    let r = |v: DVec3| v * c + k.cross(v) * s + k * (k.dot(v) * (1.0 - c));
+    [r(axes[0]), r(axes[1]), r(axes[2])]
+}
+
+/// Nelder–Mead over small rotations (rotation vectors) of the box: a continuous local search
+/// that is not confined to rotations about the box's axes.
+fn nelder_mead(
+    pts: &[DVec3],
+    axes: [DVec3; 3],
+    crit: ObbCriterion,
+    step: f64,
+    max_evals: usize,
+) -> (Score, [DVec3; 3]) {
+    let f = |w: DVec3| score_axes(pts, &rotated(&axes, w), crit);
+    let mut xs = [
+        DVec3::ZERO,
+        DVec3::X * step,
+        DVec3::Y * step,
+        DVec3::Z * step,
+    ];
+    let mut fs = [f(xs[0]), f(xs[1]), f(xs[2]), f(xs[3])];
+    let mut evals = 4;
+    while evals < max_evals {
+        // Order.
+        let mut idx = [0usize, 1, 2, 3];
+        idx.sort_by(|&a, &b| {
+            if less(fs[a], fs[b]) {
+                std::cmp::Ordering::Less
+            } else if less(fs[b], fs[a]) {
+                std::cmp::Ordering::Greater
+            } else {
+                std::cmp::Ordering::Equal
+            }
+        });
+        xs = [xs[idx[0]], xs[idx[1]], xs[idx[2]], xs[idx[3]]];
+        fs = [fs[idx[0]], fs[idx[1]], fs[idx[2]], fs[idx[3]]];
+        let size = (1..4).map(|i| (xs[i] - xs[0]).length()).fold(0.0, f64::max);
+        if size < 1e-10 {
+            break;
+        }
+        let cen = (xs[0] + xs[1] + xs[2]) / 3.0;
+        let xr = cen + (cen - xs[3]);
+        let fr = f(xr);
+        evals += 1;
+        if less(fr, fs[0]) {
+            let xe = cen + (cen - xs[3]) * 2.0;
+            let fe = f(xe);
+            evals += 1;
+            if less(fe, fr) {
+                xs[3] = xe;
+                fs[3] = fe;
+            } else {
+                xs[3] = xr;
+                fs[3] = fr;
+            }
+        } else if less(fr, fs[2]) {
+            xs[3] = xr;
+            fs[3] = fr;
+        } else {
+            let (xc, fc) = if less(fr, fs[3]) {
+                let xc = cen + (xr - cen) * 0.5;
+                (xc, f(xc))
+            } else {
+                let xc = cen + (xs[3] - cen) * 0.5;
+                (xc, f(xc))
+            };
+            evals += 1;
+            if less(fc, fs[3]) && less(fc, fr) || less(fc, fs[3]) {
+                xs[3] = xc;
+                fs[3] = fc;
+            } else {
+                for i in 1..4 {
+                    xs[i] = xs[0] + (xs[i] - xs[0]) * 0.5;
+                    fs[i] = f(xs[i]);
+                }
+                evals += 3;
+            }
+        }
+    }
+    let mut b = 0;
+    for i in 1..4 {
+        if less(fs[i], fs[b]) {
+            b = i;
+        }
+    }
+    (fs[b], orthonormalize(rotated(&axes, xs[b])))
+}
+
+/// The points that can fix the box's extents under rotations up to about `phi` radians: those
+/// within `2·phi·R` of one of its faces (`R` the largest distance from the box's centre).
+fn active_set(pts: &[DVec3], axes: &[DVec3; 3], phi: f64) -> Vec<DVec3> {
+    let mut lo = DVec3::splat(f64::INFINITY);
+    let mut hi = DVec3::splat(f64::NEG_INFINITY);
+    let m = |p: DVec3| DVec3::new(p.dot(axes[0]), p.dot(axes[1]), p.dot(axes[2]));
+    for &p in pts {
+        let s = m(p);
+        lo = lo.min(s);
+        hi = hi.max(s);
+    }
+    let mid = (lo + hi) * 0.5;
+    let r = pts
+        .iter()
+        .map(|&p| (m(p) - mid).length_squared())
+        .fold(0.0, f64::max)
+        .sqrt();
+    let band = 2.0 * phi * r;
+    pts.iter()
+        .copied()
+        .filter(|&p| {
+            let s = m(p);
+            let slack = (s - lo).min(hi - s);
+            slack.min_element() <= band
+        })
+        .collect()
+}
+
+/// Local refinement: exact axis rotations, then Nelder–Mead over small rotations on the
+/// points near the box's faces, alternated until neither improves (scores on all of `pts`).
+fn refine(
+    pts: &[DVec3],
+    axes: [DVec3; 3],
+    crit: ObbCriterion,
+    sc: &mut Scratch,
+    rounds: usize,
+    nm_evals: usize,
+) -> (Score, [DVec3; 3]) {
+    let (mut best, mut axes) = descend(pts, axes, crit, sc, 60);
+    for _ in 0..rounds {
+        let act = active_set(pts, &axes, 0.1);
+        let (_, a) = nelder_mead(&act, axes, crit, 0.02, nm_evals);
+        let s = score_axes(pts, &a, crit);
+        if !improves(s, best) {
+            break;
+        }
+        let (s2, a2) = descend(pts, a, crit, sc, 60);
+        if improves(s2, s) {
+            best = s2;
+            axes = a2;
+        } else {
+            best = s;
+            axes = a;
+        }
+    }
+    (best, axes)
+}
+
+/// `n` directions spread over a hemisphere (a Fibonacci spiral), unit length.
+fn sphere_dirs(n: usize) -> Vec<DVec3> {
+    let golden = std::f64::consts::PI * (3.0 - 5f64.sqrt());
+    (0..n)
+        .map(|i| {
+            let z = 1.0 - (i as f64 + 0.5) / n as f64;
+            let r = (1.0 - z * z).max(0.0).sqrt();
+            let t = golden * i as f64;
+            DVec3::new(r * t.cos(), r * t.sin(), z)
+        })
+        .collect()
+}
+
+/// The points of `pts` extreme along each of `dirs` (both ends), without repeats.
+fn extreme_subset(pts: &[DVec3], dirs: &[DVec3]) -> Vec<DVec3> {
+    let mut idx = Vec::with_capacity(2 * dirs.len());
+    for &d in dirs {
+        let (mut lo, mut hi) = ((f64::INFINITY, 0usize), (f64::NEG_INFINITY, 0usize));
+        for (i, &p) in pts.iter().enumerate() {
+            let s = p.dot(d);
+            if s < lo.0 {
+                lo = (s, i);
+            }
+            if s > hi.0 {
+                hi = (s, i);
+            }
+        }
+        idx.push(lo.1);
+        idx.push(hi.1);
+    }
+    idx.sort_unstable();
+    idx.dedup();
+    idx.into_iter().map(|i| pts[i]).collect()
+}
+
+// =============================================================================================
+// The default fast OBB.
+
+/// Directions of the fast OBB's extremal pass: the 13 of the 26-DOP, then 11 more between
+/// them (so the sampled directions cover the sphere more evenly).
+const FAST_DIRS: [[Real; 3]; 24] = [
+    [1.0, 0.0, 0.0],
+    [0.0, 1.0, 0.0],
+    [0.0, 0.0, 1.0],
+    [1.0, 1.0, 1.0],
+    [1.0, 1.0, -1.0],
+    [1.0, -1.0, 1.0],
+    [1.0, -1.0, -1.0],
+    [1.0, 1.0, 0.0],
+    [1.0, -1.0, 0.0],
+    [1.0, 0.0, 1.0],
+    [1.0, 0.0, -1.0],
+    [0.0, 1.0, 1.0],
+    [0.0, 1.0, -1.0],
+    [2.0, 1.0, 0.0],
+    [0.0, 2.0, 1.0],
+    [1.0, 0.0, 2.0],
+    [2.0, -1.0, 0.0],
+    [0.0, 2.0, -1.0],
+    [-1.0, 0.0, 2.0],
+    [1.0, 2.0, 2.0],
+    [2.0, -2.0, 1.0],
+    [2.0, 1.0, -2.0],
+    [-1.0, 2.0, -2.0],
+    [2.0, 2.0, 1.0],
+];
+
+/// The default fast OBB: DiTO seeds refined on an extremal subset, then corrected by passes
+/// over all points (RTR4 §22.3.4).
+///
+/// 1. One pass finds the points extreme along 24 fixed directions (the 26-DOP's 13 and 11
+///    more).
+/// 2. DiTO's candidate boxes (AABB, the ditetrahedron's 21 triangle-edge frames) are scored by
+///    surface area on those points; the best few are refined by coordinate descent, each step
+///    the exact best rotation about one box axis (rotating calipers on the projected points).
+/// 3. A pass over all points finds the points on the box's six faces; any that were not in the
+///    subset join it and the refinement runs again (at most a few times), so the points that
+///    fix the final box take part in its fit.
+/// 4. The final exact pass, and the AABB if its area is smaller.
+///
+/// Linear time (a fixed number of passes, the refinement on a subset of bounded size).
+/// Approximate fit: on the shared meshes the surface area averages within a few percent of
+/// the tightest box found by any method here (see the `bound_obb` bench); containment exact.
+/// Degenerate input (one point, collinear, flat) comes out as for [`dito26`], refined.
+pub fn fast(points: &[Vec3]) -> Result<Obb, BoundError> {
+    let sc = scan(points)?;
+    let crit = ObbCriterion::Area;
+    let ex = extremes(points, &FAST_DIRS);
+    let mut idx: Vec<usize> = ex.iter().flat_map(|&(a, b)| [a, b]).collect();
+    // DiTO over the 13 26-DOP pairs (the paper's selection), candidates kept.
+    let sel26: Vec<DVec3> = idx[..26].iter().map(|&i| d3(points[i])).collect();
+    let aabb_len = d3(sc.hi) - d3(sc.lo);
+    let mut cands: Vec<(Score, [DVec3; 3])> = Vec::new();
+    let mut subset: Vec<DVec3>;
+    idx.sort_unstable();
+    idx.dedup();
+    subset = idx.iter().map(|&i| d3(points[i])).collect();
+    match dito_axes_all(&sel26, aabb_len, crit, Some(&mut cands)) {
+        DitoAxes::Aabb => return aabb_box(points, &sc),
+        DitoAxes::Line(u) => {
+            let v = any_perp(u);
+            cands.push((score_of(aabb_len, crit), [u, v, u.cross(v)]));
+        }
+        DitoAxes::Box(_) => {}
+    }
+    cands.push((score_of(aabb_len, crit), [DVec3::X, DVec3::Y, DVec3::Z]));
+    // Re-score on the subset and refine the best few.
+    for c in cands.iter_mut() {
+        c.0 = score_axes(&subset, &c.1, crit);
+    }
+    cands.sort_by(|a, b| a.0 .0.total_cmp(&b.0 .0));
+    let mut scratch = Scratch::default();
+    let mut best: Option<(Score, [DVec3; 3])> = None;
+    for c in cands.iter().take(3) {
+        let r = descend(&subset, c.1, crit, &mut scratch, 30);
+        if best.is_none_or(|b| less(r.0, b.0)) {
+            best = Some(r);
+        }
+    }
+    let (_, mut axes) = best.unwrap_or((score_of(aabb_len, crit), [DVec3::X, DVec3::Y, DVec3::Z]));
+    let mut f = finalize(points, &sc, axes)?;
+    for _ in 0..3 {
+        let mut added = false;
+        for &i in f.lo_idx.iter().chain(f.hi_idx.iter()) {
+            if let Err(pos) = idx.binary_search(&i) {
+                idx.insert(pos, i);
+                added = true;
+            }
+        }
+        if !added {
+            break;
+        }
+        subset = idx.iter().map(|&i| d3(points[i])).collect();
+        let (_, a) = descend(&subset, axes, crit, &mut scratch, 30);
+        axes = a;
+        let g = finalize(points, &sc, axes)?;
+        if less(score_of(g.len, crit), score_of(f.len, crit)) {
+            f = g;
+        }
+    }
+    if less(score_of(aabb_len, crit), score_of(f.len, crit)) {
+        aabb_box(points, &sc)
+    } else {
+        Ok(f.obb)
+    }
+}
+
+// =============================================================================================
+// Tight boxes.
+
+/// A tight OBB: the least-volume box found by a seeded search on the convex hull (RTR4
+/// §22.3.4).
+///
+/// Computes the hull with [`quickhull`] and runs [`tight_of`] with
+/// [`ObbCriterion::Volume`]. See there for the search and its guarantees.
+pub fn tight(points: &[Vec3]) -> Result<Obb, BoundError> {
+    scan(points)?;
+    let hull = quickhull(points)?;
+    tight_of(points, &hull, ObbCriterion::Volume)
+}
+
+/// A tight OBB by surface area: as [`tight`], minimizing area (RTR4 §22.3.4, §22.4).
+pub fn tight_area(points: &[Vec3]) -> Result<Obb, BoundError> {
+    scan(points)?;
+    let hull = quickhull(points)?;
+    tight_of(points, &hull, ObbCriterion::Area)
+}
+
+/// The tight-box search on a hull the caller already has (RTR4 §22.3.4).
+///
+/// Candidate orientations, all evaluated on the hull's vertices:
+/// - seeds: the AABB, DiTO-26's frames, PCA of the hull vertices and of the hull surface;
+/// - every distinct hull-face normal as a box axis, with the best rotation about it found
+///   exactly by rotating calipers on the projected hull (this contains every box with a face
+///   flush with a hull face, in particular each frame Open3D's minimal OBB tries);
+/// - then local refinement of the best few: coordinate descent of exact rotations about the
+///   box's axes and Nelder–Mead over small rotations, alternated until neither improves.
+///
+/// The optimum over face-flush boxes is exact for the given hull (up to `f64` rounding); the
+/// refinement only improves on it, but it is a local search, so the result is not certified
+/// optimal (O'Rourke's exact algorithm is cubic). Flat input (hull of dimension 2) gets the
+/// least-area rectangle of the polygon (rotating calipers) and a zero-thickness box; collinear
+/// input a box along its segment. `hull` should be the hull of `points`; it only steers the
+/// search: the box is fitted to every one of `points` and containment is exact.
+pub fn tight_of(points: &[Vec3], hull: &Hull, crit: ObbCriterion) -> Result<Obb, BoundError> {
+    let sc = scan(points)?;
+    let hv: Vec<DVec3> = hull.vertices.iter().map(|&v| d3(v)).collect();
+    let axes = if hv.len() < 2 {
+        [DVec3::X, DVec3::Y, DVec3::Z]
+    } else {
+        tight_axes(&hv, hull, d3(sc.hi) - d3(sc.lo), crit)
+    };
+    let f = finalize(points, &sc, axes)?;
+    let aabb_len = d3(sc.hi) - d3(sc.lo);
+    if less(score_of(aabb_len, crit), score_of(f.len, crit)) {
+        aabb_box(points, &sc)
+    } else {
+        Ok(f.obb)
+    }
+}
+
+fn tight_axes(hv: &[DVec3], hull: &Hull, aabb_len: DVec3, crit: ObbCriterion) -> [DVec3; 3] {
+    let mut sc = Scratch::default();
+    // Degenerate hulls.
+    let (mut best, mut best_axes) = (
+        score_axes(hv, &[DVec3::X, DVec3::Y, DVec3::Z], crit),
+        [DVec3::X, DVec3::Y, DVec3::Z],
+    );
+    let _ = aabb_len;
+    let consider = |s: Score, a: [DVec3; 3], best: &mut Score, best_axes: &mut [DVec3; 3]| {
+        if less(s, *best) {
+            *best = s;
+            *best_axes = a;
+        }
+    };
+    // Segment.
+    if hull.dim <= 1 || hv.len() == 2 {
+        let (mut a, mut b, mut dm) = (hv[0], hv[0], -1.0);
+        for &p in hv {
+            let d = (p - hv[0]).length_squared();
+            if d > dm {
+                dm = d;
+                b = p;
+            }
+        }
+        for &p in hv {
+            let d = (p - b).length_squared();
+            if d > (a - b).length_squared() {
+                a = p;
+            }
+        }
+        let u = normalize_or_zero(b - a);
+        if u != DVec3::ZERO {
+            let v = any_perp(u);
+            let ax = [u, v, u.cross(v)];
+            let s = score_axes(hv, &ax, crit);
+            consider(s, ax, &mut best, &mut best_axes);
+        }
+        return best_axes;
+    }
+    // Plane normal for flat hulls: the largest-area fan triangle.
+    if hull.dim == 2 {
+        let mut n = DVec3::ZERO;
+        for i in 1..hv.len().saturating_sub(1) {
+            let c = (hv[i] - hv[0]).cross(hv[i + 1] - hv[0]);
+            if c.length_squared() > n.length_squared() {
+                n = c;
+            }
+        }
+        let n = normalize_or_zero(n);
+        if n != DVec3::ZERO {
+            let u0 = any_perp(n);
+            let ax = [n, u0, n.cross(u0)];
+            let (s, a) = rotate_about(hv, &ax, 0, crit, &mut sc);
+            consider(s, a, &mut best, &mut best_axes);
+        }
+        return best_axes;
+    }
+    // Seeds.
+    let mut seeds: Vec<[DVec3; 3]> = vec![[DVec3::X, DVec3::Y, DVec3::Z], pca_axes_of(hv)];
+    if let Some(a) = hull_surface_axes(hull) {
+        seeds.push(a);
+    }
+    {
+        let dirs = Kdop::<13>::normals();
+        let mut sel = Vec::with_capacity(26);
+        for d in dirs {
+            let d = d3(d);
+            let (mut lo, mut hi) = ((f64::INFINITY, hv[0]), (f64::NEG_INFINITY, hv[0]));
+            for &p in hv {
+                let s = p.dot(d);
+                if s < lo.0 {
+                    lo = (s, p);
+                }
+                if s > hi.0 {
+                    hi = (s, p);
+                }
+            }
+            sel.push(lo.1);
+            sel.push(hi.1);
+        }
+        if let DitoAxes::Box(a) = dito_axes(&sel, lengths(hv, &seeds[0]), crit) {
+            seeds.push(a);
+        }
+    }
+    let mut top: Vec<(Score, [DVec3; 3])> = Vec::new();
+    const TOP: usize = 4;
+    let push_top = |top: &mut Vec<(Score, [DVec3; 3])>, s: Score, a: [DVec3; 3]| {
+        if top.len() < TOP || less(s, top[top.len() - 1].0) {
+            let pos = top.iter().position(|t| less(s, t.0)).unwrap_or(top.len());
+            top.insert(pos, (s, a));
+            top.truncate(TOP);
+        }
+    };
+    for a in seeds {
+        let r = descend(hv, a, crit, &mut sc, 60);
+        push_top(&mut top, r.0, r.1);
+    }
+    // Face normals, best first by a lower bound: the best rectangle about a normal over a
+    // subset of the hull's vertices scores no more than over all of them, so a normal whose
+    // subset score already fails to beat the best box found so far is skipped.
+    let mut normals: Vec<DVec3> = Vec::with_capacity(hull.faces.len());
+    for f in &hull.faces {
+        let (Some(&a), Some(&b), Some(&c)) = (
+            hv.get(f[0] as usize),
+            hv.get(f[1] as usize),
+            hv.get(f[2] as usize),
+        ) else {
+            continue;
+        };
+        let n = normalize_or_zero((b - a).cross(c - a));
+        if n != DVec3::ZERO {
+            // Canonical sign, so that a normal and its opposite dedupe.
+            let n = if n.x < 0.0 || (n.x == 0.0 && (n.y < 0.0 || (n.y == 0.0 && n.z < 0.0))) {
+                -n
+            } else {
+                n
+            };
+            normals.push(n);
+        }
+    }
+    let key = |n: &DVec3| {
+        (
+            (n.x * 1e9).round() as i64,
+            (n.y * 1e9).round() as i64,
+            (n.z * 1e9).round() as i64,
+        )
+    };
+    normals.sort_unstable_by_key(key);
+    normals.dedup_by_key(|n| key(n));
+    let frame = |n: DVec3| {
+        let u0 = any_perp(n);
+        [n, u0, n.cross(u0)]
+    };
+    let small = extreme_subset(hv, &sphere_dirs(24));
+    let medium = if hv.len() > 400 {
+        extreme_subset(hv, &sphere_dirs(160))
+    } else {
+        Vec::new()
+    };
+    let mut lb: Vec<(Score, usize)> = normals
+        .iter()
+        .enumerate()
+        .map(|(i, &n)| (rotate_about(&small, &frame(n), 0, crit, &mut sc).0, i))
+        .collect();
+    lb.sort_unstable_by(|a, b| a.0 .0.total_cmp(&b.0 .0).then(a.0 .1.total_cmp(&b.0 .1)));
+    let mut bound = top.first().map(|t| t.0).unwrap_or(best);
+    for &(l, i) in &lb {
+        if !less(l, bound) {
+            break;
+        }
+        let ax = frame(normals[i]);
+        if !medium.is_empty() && !less(rotate_about(&medium, &ax, 0, crit, &mut sc).0, bound) {
+            continue;
+        }
+        let (s, a) = rotate_about(hv, &ax, 0, crit, &mut sc);
+        push_top(&mut top, s, a);
+        if less(s, bound) {
+            bound = s;
+        }
+    }
+    for (s, a) in top {
+        let r = refine(hv, a, crit, &mut sc, 4, 150);
+        consider(s, a, &mut best, &mut best_axes);
+        consider(r.0, r.1, &mut best, &mut best_axes);
+    }
+    best_axes
 }

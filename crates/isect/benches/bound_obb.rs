@@ -1,0 +1,256 @@
+//! OBB constructions on the shared meshes (RTR4 §22.3.4): for each mesh, as supplied and under
+//! 16 fixed random rotations, each method's time per vertex (process CPU time, one thread,
+//! f32) and its box's surface area and volume relative to the tightest box any method found
+//! for that orientation (mean and max over the 17 orientations).
+//!
+//! Rows: `TABLE bound_obb <method> <mesh> <n> ns/vertex area mean max vol mean max`, then one
+//! `all` row per method over every mesh and orientation (ns/vertex: total time over total
+//! vertices). Until `bound::hull::quickhull` lands, the hull methods run on a test-only hull
+//! (computed once per mesh, outside the timing) and their rows say `hull excluded`.
+
+#[path = "../tests/support/obb_hull.rs"]
+mod obb_hull;
+#[path = "../tests/support/obj_points.rs"]
+mod obj_points;
+
+use isect::f32::bound::hull::{quickhull, Hull};
+use isect::f32::bound::obb::{self, ObbCriterion};
+use isect::f32::geom::{Obb, Plane};
+use isect::f32::Vec3;
+use rand::{Rng, SeedableRng};
+use std::hint::black_box;
+
+const METHODS: [&str; 7] = [
+    "pca",
+    "pca_hull",
+    "dito14",
+    "dito26",
+    "fast",
+    "tight",
+    "tight_area",
+];
+
+fn rotations() -> Vec<[[f64; 3]; 3]> {
+    let mut rng = rand_pcg::Pcg64::seed_from_u64(0x0bb);
+    let mut out = vec![[[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]];
+    while out.len() < 17 {
+        let q: [f64; 4] = [
+            rng.gen_range(-1.0..1.0),
+            rng.gen_range(-1.0..1.0),
+            rng.gen_range(-1.0..1.0),
+            rng.gen_range(-1.0..1.0),
+        ];
+        let n = (q.iter().map(|x| x * x).sum::<f64>()).sqrt();
+        if !(0.1..=1.0).contains(&n) {
+            continue;
+        }
+        let [w, x, y, z] = q.map(|v| v / n);
+        out.push([
+            [
+                1.0 - 2.0 * (y * y + z * z),
+                2.0 * (x * y - w * z),
+                2.0 * (x * z + w * y),
+            ],
+            [
+                2.0 * (x * y + w * z),
+                1.0 - 2.0 * (x * x + z * z),
+                2.0 * (y * z - w * x),
+            ],
+            [
+                2.0 * (x * z - w * y),
+                2.0 * (y * z + w * x),
+                1.0 - 2.0 * (x * x + y * y),
+            ],
+        ]);
+    }
+    out
+}
+
+fn apply(r: &[[f64; 3]; 3], p: [f64; 3]) -> Vec3 {
+    let f = |i: usize| r[i][0] * p[0] + r[i][1] * p[1] + r[i][2] * p[2];
+    Vec3::new(f(0) as f32, f(1) as f32, f(2) as f32)
+}
+
+/// The twin's hull from the test-only hull's indices (valid for any rotation of the points).
+fn hull_from(th: &obb_hull::TestHull, pts: &[Vec3]) -> Hull {
+    let vertices: Vec<Vec3> = th.vertices.iter().map(|&i| pts[i]).collect();
+    let planes = th
+        .faces
+        .iter()
+        .filter_map(|f| {
+            let (a, b, c) = (
+                vertices[f[0] as usize],
+                vertices[f[1] as usize],
+                vertices[f[2] as usize],
+            );
+            Plane::from_point_normal(a, (b - a).cross(c - a)).ok()
+        })
+        .collect();
+    Hull {
+        dim: th.dim,
+        vertices,
+        input_index: th.vertices.iter().map(|&i| i as u32).collect(),
+        faces: th.faces.clone(),
+        planes,
+    }
+}
+
+fn quickhull_available() -> bool {
+    let pts = [Vec3::ZERO, Vec3::X, Vec3::Y, Vec3::Z];
+    let prev = std::panic::take_hook();
+    std::panic::set_hook(Box::new(|_| {}));
+    let ok = std::panic::catch_unwind(|| quickhull(&pts).is_ok()).unwrap_or(false);
+    std::panic::set_hook(prev);
+    ok
+}
+
+fn area(b: &Obb) -> f64 {
+    let h = [b.half.x as f64, b.half.y as f64, b.half.z as f64];
+    8.0 * (h[0] * h[1] + h[1] * h[2] + h[2] * h[0])
+}
+
+fn volume(b: &Obb) -> f64 {
+    8.0 * b.half.x as f64 * b.half.y as f64 * b.half.z as f64
+}
+
+fn run(method: &str, pts: &[Vec3], hull: Option<&Hull>) -> Obb {
+    let r = match (method, hull) {
+        ("pca", _) => obb::pca(pts),
+        ("dito14", _) => obb::dito14(pts),
+        ("dito26", _) => obb::dito26(pts),
+        ("fast", _) => obb::fast(pts),
+        ("pca_hull", None) => obb::pca_hull(pts),
+        ("pca_hull", Some(h)) => obb::pca_hull_of(pts, h),
+        ("tight", None) => obb::tight(pts),
+        ("tight", Some(h)) => obb::tight_of(pts, h, ObbCriterion::Volume),
+        ("tight_area", None) => obb::tight_area(pts),
+        ("tight_area", Some(h)) => obb::tight_of(pts, h, ObbCriterion::Area),
+        _ => unreachable!(),
+    };
+    r.expect("obb")
+}
+
+/// CPU seconds per call, repeating until at least `budget` CPU seconds.
+fn time(budget: f64, mut f: impl FnMut() -> Obb) -> (f64, Obb) {
+    let start = cpu_time::ProcessTime::now();
+    let mut n = 0u32;
+    let mut last;
+    loop {
+        last = black_box(f());
+        n += 1;
+        if start.elapsed().as_secs_f64() >= budget || n >= 10_000 {
+            break;
+        }
+    }
+    (start.elapsed().as_secs_f64() / n as f64, last)
+}
+
+#[derive(Default, Clone)]
+struct Acc {
+    ns: Vec<f64>,
+    area: Vec<f64>,
+    vol: Vec<f64>,
+    secs: f64,
+    verts: f64,
+}
+
+fn mean_max(v: &[f64]) -> (f64, f64) {
+    let m = v.iter().sum::<f64>() / v.len().max(1) as f64;
+    (m, v.iter().cloned().fold(0.0, f64::max))
+}
+
+fn main() {
+    let filter: Option<String> = std::env::args()
+        .skip(1)
+        .find(|a| !a.starts_with('-'))
+        .filter(|a| a != "bench");
+    let files = obj_points::mesh_files();
+    if files.is_empty() {
+        return;
+    }
+    let real_hull = quickhull_available();
+    if !real_hull {
+        println!("note: bound::hull::quickhull not available yet; pca_hull/tight use the test-only hull (hull time excluded)");
+    }
+    let rots = rotations();
+    let mut total: Vec<Acc> = vec![Acc::default(); METHODS.len()];
+    for path in files {
+        let name = path.file_stem().unwrap().to_string_lossy().to_string();
+        if let Some(f) = &filter {
+            if !name.contains(f.as_str()) {
+                continue;
+            }
+        }
+        let base = obj_points::referenced_points(&path);
+        let n = base.len();
+        let th = if real_hull {
+            None
+        } else {
+            let c = cpu_time::ProcessTime::now();
+            let h = obb_hull::hull(&base);
+            println!(
+                "note: {name}: test hull of {} vertices, {} faces in {:.1} ms",
+                h.vertices.len(),
+                h.faces.len(),
+                c.elapsed().as_secs_f64() * 1e3
+            );
+            Some(h)
+        };
+        let mut acc: Vec<Acc> = vec![Acc::default(); METHODS.len()];
+        for r in &rots {
+            let pts: Vec<Vec3> = base.iter().map(|&p| apply(r, p)).collect();
+            let hull = th.as_ref().map(|t| hull_from(t, &pts));
+            let mut boxes = Vec::new();
+            for (mi, m) in METHODS.iter().enumerate() {
+                let heavy = matches!(*m, "tight" | "tight_area" | "pca_hull");
+                let budget = if heavy { 0.0 } else { 0.003 };
+                let (secs, b) = time(budget, || run(m, &pts, hull.as_ref()));
+                acc[mi].ns.push(secs * 1e9 / n as f64);
+                acc[mi].secs += secs;
+                acc[mi].verts += n as f64;
+                boxes.push(b);
+            }
+            let amin = boxes.iter().map(area).fold(f64::INFINITY, f64::min);
+            let vmin = boxes.iter().map(volume).fold(f64::INFINITY, f64::min);
+            for (mi, b) in boxes.iter().enumerate() {
+                acc[mi]
+                    .area
+                    .push(if amin > 0.0 { area(b) / amin } else { 1.0 });
+                acc[mi]
+                    .vol
+                    .push(if vmin > 0.0 { volume(b) / vmin } else { 1.0 });
+            }
+        }
+        for (mi, m) in METHODS.iter().enumerate() {
+            let a = &acc[mi];
+            let (am, ax) = mean_max(&a.area);
+            let (vm, vx) = mean_max(&a.vol);
+            let note = if th.is_some() && matches!(*m, "tight" | "tight_area" | "pca_hull") {
+                "  hull excluded"
+            } else {
+                ""
+            };
+            println!(
+                "TABLE bound_obb {m:<10} {name:<14} n={n:<7} {:>9.2} ns/vertex  area {am:.4} {ax:.4}  vol {vm:.4} {vx:.4}{note}",
+                a.secs * 1e9 / a.verts
+            );
+            let t = &mut total[mi];
+            t.ns.extend(&a.ns);
+            t.area.extend(&a.area);
+            t.vol.extend(&a.vol);
+            t.secs += a.secs;
+            t.verts += a.verts;
+        }
+    }
+    for (mi, m) in METHODS.iter().enumerate() {
+        let a = &total[mi];
+        let (am, ax) = mean_max(&a.area);
+        let (vm, vx) = mean_max(&a.vol);
+        let (nm, nx) = mean_max(&a.ns);
+        println!(
+            "TABLE bound_obb {m:<10} {:<14} {:>9.2} ns/vertex (per-mesh mean {nm:.2}, max {nx:.2})  area {am:.4} {ax:.4}  vol {vm:.4} {vx:.4}",
+            "all",
+            a.secs * 1e9 / a.verts
+        );
+    }
+}

@@ -1,0 +1,590 @@
+//! Oriented bounding boxes (RTR4 §22.3.4): PCA, PCA of the hull surface, DiTO-14/26, the
+//! default fast OBB and the tight boxes, both twins.
+//!
+//! - Containment is exact: every point satisfies `|(p − c)·a_i| ≤ h_i` with the stored
+//!   values, checked in rationals (a float filter with a proven error bound decides the clear
+//!   cases; anything within the bound goes to `support::q`), zero tolerance.
+//! - Axes pass `Obb::new`.
+//! - Quality: known optima (a rotated box's corners plus interior points), rotation
+//!   equivariance of the tight boxes and of PCA, tight ≤ the other methods on the meshes.
+//! - Degenerate sets: one point, duplicates, collinear, flat (zero half-extent along the
+//!   normal), huge and tiny magnitudes, empty, non-finite.
+//!
+//! Until `bound::hull::quickhull` lands, the hull methods run through their `*_of` forms on a
+//! test-only hull (`support/obb_hull.rs`); the tests of `pca_hull`/`tight`/`tight_area`
+//! themselves print a skip line until then.
+#[path = "support/obb_hull.rs"]
+mod obb_hull;
+#[path = "support/obj_points.rs"]
+mod obj_points;
+mod support;
+
+use support::q::*;
+
+/// Exact check of `|(p − c)·a| ≤ h` for f64 values (every f32 is one too).
+fn within(p: [f64; 3], c: [f64; 3], a: [f64; 3], h: f64) -> bool {
+    let tiny = |x: f64| x != 0.0 && x.abs() < 1e-280;
+    let any_tiny = (0..3).any(|j| tiny(p[j]) || tiny(c[j]) || tiny(a[j])) || tiny(h);
+    if !any_tiny {
+        let mut t = 0.0;
+        let mut mag = 0.0;
+        for j in 0..3 {
+            t += (p[j] - c[j]) * a[j];
+            mag += (p[j].abs() + c[j].abs()) * a[j].abs();
+        }
+        let err = 8.0 * f64::EPSILON * mag;
+        if t.is_finite() && err.is_finite() {
+            if t.abs() + err <= h {
+                return true;
+            }
+            if t.abs() - err > h {
+                return false;
+            }
+        }
+    }
+    let v = dot(&sub(&q3(p), &q3(c)), &q3(a));
+    abs(&v) <= q(h)
+}
+
+macro_rules! twin {
+    ($m:ident, $T:ident) => {
+        mod $m {
+            use super::obb_hull;
+            use super::obj_points;
+            use super::within;
+            use isect::$T::bound::hull::{quickhull, Hull};
+            use isect::$T::bound::obb::{self, ObbCriterion, ObbMethod};
+            use isect::$T::geom::{Obb, Plane};
+            use isect::$T::{Real, Vec3};
+            use isect::BoundError;
+            use proptest::prelude::*;
+
+            fn v(p: [f64; 3]) -> Vec3 {
+                Vec3::new(p[0] as Real, p[1] as Real, p[2] as Real)
+            }
+            fn pts(a: &[[f64; 3]]) -> Vec<Vec3> {
+                a.iter().map(|&p| v(p)).collect()
+            }
+            fn f(p: Vec3) -> [f64; 3] {
+                [p.x as f64, p.y as f64, p.z as f64]
+            }
+
+            fn quickhull_available() -> bool {
+                let p = [Vec3::ZERO, Vec3::X, Vec3::Y, Vec3::Z];
+                let prev = std::panic::take_hook();
+                std::panic::set_hook(Box::new(|_| {}));
+                let ok = std::panic::catch_unwind(|| quickhull(&p).is_ok()).unwrap_or(false);
+                std::panic::set_hook(prev);
+                ok
+            }
+
+            /// The hull the tight and PCA-hull methods get: the library's once it lands,
+            /// the test-only one until then.
+            fn hull_of(p: &[Vec3]) -> Hull {
+                if quickhull_available() {
+                    return quickhull(p).unwrap();
+                }
+                let th = obb_hull::hull(&p.iter().map(|&x| f(x)).collect::<Vec<_>>());
+                let vertices: Vec<Vec3> = th.vertices.iter().map(|&i| p[i]).collect();
+                let planes = th
+                    .faces
+                    .iter()
+                    .filter_map(|t| {
+                        let (a, b, c) = (
+                            vertices[t[0] as usize],
+                            vertices[t[1] as usize],
+                            vertices[t[2] as usize],
+                        );
+                        Plane::from_point_normal(a, (b - a).cross(c - a)).ok()
+                    })
+                    .collect();
+                Hull {
+                    dim: th.dim,
+                    vertices,
+                    input_index: th.vertices.iter().map(|&i| i as u32).collect(),
+                    faces: th.faces.clone(),
+                    planes,
+                }
+            }
+
+            /// Every method's box (hull methods through their `*_of` forms).
+            fn all_boxes(p: &[Vec3]) -> Vec<(&'static str, Obb)> {
+                let h = hull_of(p);
+                vec![
+                    ("pca", obb::pca(p).unwrap()),
+                    ("pca_hull", obb::pca_hull_of(p, &h).unwrap()),
+                    ("dito14", obb::dito14(p).unwrap()),
+                    ("dito26", obb::dito26(p).unwrap()),
+                    ("fast", obb::fast(p).unwrap()),
+                    ("tight", obb::tight_of(p, &h, ObbCriterion::Volume).unwrap()),
+                    (
+                        "tight_area",
+                        obb::tight_of(p, &h, ObbCriterion::Area).unwrap(),
+                    ),
+                ]
+            }
+
+            fn check_box(name: &str, b: &Obb, p: &[Vec3]) {
+                assert!(
+                    Obb::new(b.center, b.axes, b.half).is_ok(),
+                    "{name}: axes or extents invalid: {b:?}"
+                );
+                let c = f(b.center);
+                for (i, &x) in p.iter().enumerate() {
+                    for k in 0..3 {
+                        assert!(
+                            within(f(x), c, f(b.axes[k]), b.half[k] as f64),
+                            "{name}: point {i} {x:?} outside along axis {k}: {b:?}"
+                        );
+                    }
+                }
+            }
+
+            fn volume(b: &Obb) -> f64 {
+                8.0 * b.half.x as f64 * b.half.y as f64 * b.half.z as f64
+            }
+            fn area(b: &Obb) -> f64 {
+                let h = [b.half.x as f64, b.half.y as f64, b.half.z as f64];
+                8.0 * (h[0] * h[1] + h[1] * h[2] + h[2] * h[0])
+            }
+
+            fn rot(q: [f64; 4]) -> [[f64; 3]; 3] {
+                let n = q.iter().map(|x| x * x).sum::<f64>().sqrt();
+                let [w, x, y, z] = q.map(|c| c / n);
+                [
+                    [
+                        1.0 - 2.0 * (y * y + z * z),
+                        2.0 * (x * y - w * z),
+                        2.0 * (x * z + w * y),
+                    ],
+                    [
+                        2.0 * (x * y + w * z),
+                        1.0 - 2.0 * (x * x + z * z),
+                        2.0 * (y * z - w * x),
+                    ],
+                    [
+                        2.0 * (x * z - w * y),
+                        2.0 * (y * z + w * x),
+                        1.0 - 2.0 * (x * x + y * y),
+                    ],
+                ]
+            }
+            fn apply(r: &[[f64; 3]; 3], p: [f64; 3]) -> [f64; 3] {
+                let g = |i: usize| r[i][0] * p[0] + r[i][1] * p[1] + r[i][2] * p[2];
+                [g(0), g(1), g(2)]
+            }
+
+            /// A deterministic pseudo-random sequence in [0, 1).
+            fn lcg(seed: &mut u64) -> f64 {
+                *seed = seed
+                    .wrapping_mul(6364136223846793005)
+                    .wrapping_add(1442695040888963407);
+                (*seed >> 11) as f64 / (1u64 << 53) as f64
+            }
+
+            proptest! {
+                #![proptest_config(ProptestConfig::with_cases(96))]
+
+                #[test]
+                fn containment_exact(
+                    a in proptest::collection::vec(super::support::gen::vec3(), 1..40)
+                ) {
+                    let p = pts(&a);
+                    for (name, b) in all_boxes(&p) {
+                        check_box(name, &b, &p);
+                    }
+                }
+
+                #[test]
+                fn containment_hard_magnitudes(
+                    a in proptest::collection::vec(super::support::gen::vec3_hard(), 1..24)
+                ) {
+                    let p = pts(&a);
+                    for (name, b) in all_boxes(&p) {
+                        check_box(name, &b, &p);
+                    }
+                }
+
+                #[test]
+                fn containment_rotated_clusters(
+                    q in super::support::gen::quaternion(),
+                    e in [0.01f64..3.0, 0.01f64..3.0, 0.0f64..3.0],
+                    seed in 0u64..1000,
+                ) {
+                    // A random box-shaped cloud, rotated: the rounded f32 values break every
+                    // symmetry, the extents vary from needle to slab.
+                    let r = rot(q);
+                    let mut s = seed;
+                    let a: Vec<[f64; 3]> = (0..60)
+                        .map(|_| {
+                            let u = [lcg(&mut s) - 0.5, lcg(&mut s) - 0.5, lcg(&mut s) - 0.5];
+                            apply(&r, [u[0] * e[0], u[1] * e[1], u[2] * e[2]])
+                        })
+                        .collect();
+                    let p = pts(&a);
+                    for (name, b) in all_boxes(&p) {
+                        check_box(name, &b, &p);
+                    }
+                }
+            }
+
+            #[test]
+            fn errors() {
+                for m in ObbMethod::ALL {
+                    if matches!(m, ObbMethod::PcaHull | ObbMethod::Tight) && !quickhull_available()
+                    {
+                        continue;
+                    }
+                    assert_eq!(obb::obb(&[], m), Err(BoundError::Empty), "{m:?}");
+                    let p = [Vec3::ZERO, Vec3::new(1.0, Real::NAN, 0.0), Vec3::ONE];
+                    assert_eq!(
+                        obb::obb(&p, m),
+                        Err(BoundError::NonFinite { index: 1 }),
+                        "{m:?}"
+                    );
+                    let p = [Vec3::ZERO, Vec3::ONE, Vec3::new(0.0, 0.0, Real::INFINITY)];
+                    assert_eq!(
+                        obb::obb(&p, m),
+                        Err(BoundError::NonFinite { index: 2 }),
+                        "{m:?}"
+                    );
+                }
+                let h = hull_of(&[Vec3::ZERO]);
+                for crit in [ObbCriterion::Volume, ObbCriterion::Area] {
+                    assert_eq!(obb::tight_of(&[], &h, crit), Err(BoundError::Empty));
+                }
+                assert_eq!(obb::pca_hull_of(&[], &h), Err(BoundError::Empty));
+                // Coordinates near the largest finite value: the box does not fit.
+                let big = Real::MAX;
+                let p = [Vec3::new(-big, -big, -big), Vec3::new(big, big, big)];
+                for (name, r) in [
+                    ("pca", obb::pca(&p)),
+                    ("dito14", obb::dito14(&p)),
+                    ("fast", obb::fast(&p)),
+                ] {
+                    match r {
+                        Ok(b) => check_box(name, &b, &p),
+                        Err(e) => {
+                            assert!(matches!(e, BoundError::Overflow { .. }), "{name}: {e:?}")
+                        }
+                    }
+                }
+            }
+
+            #[test]
+            fn names_and_dispatch() {
+                for m in ObbMethod::ALL {
+                    assert_eq!(ObbMethod::from_name(m.name()), Some(m));
+                }
+                assert_eq!(ObbMethod::from_name("nope"), None);
+                let p = pts(&[
+                    [0.0, 0.0, 0.0],
+                    [1.0, 2.0, 0.5],
+                    [-1.0, 0.5, 2.0],
+                    [0.3, -1.0, 1.0],
+                ]);
+                assert_eq!(obb::obb(&p, ObbMethod::Pca), obb::pca(&p));
+                assert_eq!(obb::obb(&p, ObbMethod::Dito14), obb::dito14(&p));
+                assert_eq!(obb::obb(&p, ObbMethod::Dito26), obb::dito26(&p));
+                assert_eq!(obb::obb(&p, ObbMethod::Fast), obb::fast(&p));
+            }
+
+            #[test]
+            fn hull_methods_through_quickhull() {
+                if !quickhull_available() {
+                    println!("skip: bound::hull::quickhull not implemented yet");
+                    return;
+                }
+                let mut s = 7u64;
+                let a: Vec<[f64; 3]> = (0..300)
+                    .map(|_| [lcg(&mut s) * 3.0, lcg(&mut s), lcg(&mut s) * 0.5])
+                    .collect();
+                let p = pts(&a);
+                let h = quickhull(&p).unwrap();
+                for (name, b) in [
+                    ("pca_hull", obb::pca_hull(&p).unwrap()),
+                    ("tight", obb::tight(&p).unwrap()),
+                    ("tight_area", obb::tight_area(&p).unwrap()),
+                    ("obb(Tight)", obb::obb(&p, ObbMethod::Tight).unwrap()),
+                    ("obb(PcaHull)", obb::obb(&p, ObbMethod::PcaHull).unwrap()),
+                ] {
+                    check_box(name, &b, &p);
+                }
+                assert_eq!(obb::pca_hull(&p), obb::pca_hull_of(&p, &h));
+                assert_eq!(obb::tight(&p), obb::tight_of(&p, &h, ObbCriterion::Volume));
+            }
+
+            #[test]
+            fn degenerate_sets() {
+                let cases: Vec<(&str, Vec<[f64; 3]>)> = vec![
+                    ("one point", vec![[1.5, -2.0, 3.25]]),
+                    ("duplicates", vec![[1.0, 2.0, 3.0]; 5]),
+                    ("two points", vec![[0.0, 0.0, 0.0], [1.0, 2.0, 3.0]]),
+                    (
+                        "collinear x",
+                        (0..7).map(|i| [i as f64 * 0.5 - 1.0, 2.0, -1.0]).collect(),
+                    ),
+                    (
+                        "collinear tilted",
+                        (0..9)
+                            .map(|i| [i as f64, 2.0 * i as f64, -(i as f64)])
+                            .collect(),
+                    ),
+                    (
+                        "flat z=0",
+                        vec![
+                            [0.0, 0.0, 0.0],
+                            [3.0, 1.0, 0.0],
+                            [1.0, 4.0, 0.0],
+                            [-2.0, 2.5, 0.0],
+                            [0.5, 0.5, 0.0],
+                        ],
+                    ),
+                    (
+                        "flat x=2",
+                        vec![
+                            [2.0, 0.0, 0.0],
+                            [2.0, 1.0, 3.0],
+                            [2.0, 4.0, 1.0],
+                            [2.0, 2.5, -2.0],
+                        ],
+                    ),
+                    (
+                        "flat tilted",
+                        vec![
+                            [0.0, 0.0, 0.0],
+                            [1.0, 1.0, 2.0],
+                            [2.0, -1.0, 1.0],
+                            [3.0, 0.0, 3.0],
+                            [1.0, 0.0, 1.0],
+                        ],
+                    ),
+                    (
+                        "square with duplicates",
+                        vec![
+                            [0.0, 0.0, 0.0],
+                            [1.0, 0.0, 0.0],
+                            [1.0, 1.0, 0.0],
+                            [0.0, 1.0, 0.0],
+                            [1.0, 1.0, 0.0],
+                            [0.0, 0.0, 0.0],
+                        ],
+                    ),
+                    (
+                        "cube corners",
+                        (0..8)
+                            .map(|i| [(i & 1) as f64, ((i >> 1) & 1) as f64, ((i >> 2) & 1) as f64])
+                            .collect(),
+                    ),
+                    (
+                        "huge",
+                        vec![
+                            [1e20, 0.0, -1e20],
+                            [-1e20, 3e20, 1e20],
+                            [2e20, 1e20, 0.0],
+                            [0.0, 0.0, 5e19],
+                        ],
+                    ),
+                    (
+                        "tiny",
+                        vec![
+                            [1e-20, 0.0, -1e-20],
+                            [-1e-20, 3e-20, 1e-20],
+                            [2e-20, 1e-20, 0.0],
+                            [0.0, 0.0, 5e-21],
+                        ],
+                    ),
+                    (
+                        "subnormal-ish",
+                        vec![
+                            [1e-39, 0.0, 0.0],
+                            [0.0, 2e-39, 0.0],
+                            [0.0, 0.0, 3e-39],
+                            [1e-39, 1e-39, 1e-39],
+                        ],
+                    ),
+                ];
+                for (what, a) in cases {
+                    let p = pts(&a);
+                    for (name, b) in all_boxes(&p) {
+                        check_box(&format!("{what}/{name}"), &b, &p);
+                        if what == "one point" || what == "duplicates" {
+                            assert_eq!(b.half, Vec3::ZERO, "{what}/{name}: {b:?}");
+                        }
+                        if what.starts_with("flat z") || what.starts_with("flat x") {
+                            assert!(
+                                b.half.min_element() == 0.0,
+                                "{what}/{name}: no zero half-extent: {b:?}"
+                            );
+                        }
+                        if what == "collinear x" {
+                            let mut h = [b.half.x, b.half.y, b.half.z];
+                            h.sort_by(|x, y| x.total_cmp(y));
+                            assert!(h[0] == 0.0 && h[1] == 0.0, "{what}/{name}: {b:?}");
+                        }
+                        if what == "square with duplicates" && name.starts_with("tight") {
+                            assert!((area(&b) - 2.0).abs() < 1e-5, "{what}/{name}: {b:?}");
+                        }
+                        if what == "cube corners" && name != "pca" {
+                            assert!((volume(&b) - 1.0).abs() < 1e-5, "{what}/{name}: {b:?}");
+                        }
+                    }
+                }
+            }
+
+            /// A rotated box's 8 corners plus interior points: the tight boxes find it.
+            #[test]
+            fn known_optimum_rotated_box() {
+                let mut s = 11u64;
+                for case in 0..12 {
+                    let q = [
+                        lcg(&mut s) - 0.5,
+                        lcg(&mut s) - 0.5,
+                        lcg(&mut s) - 0.5,
+                        lcg(&mut s) - 0.5,
+                    ];
+                    let r = rot(q);
+                    let e = [
+                        0.5 + 3.0 * lcg(&mut s),
+                        0.5 + 2.0 * lcg(&mut s),
+                        0.2 + lcg(&mut s),
+                    ];
+                    let mut a = Vec::new();
+                    for i in 0..8 {
+                        let c = [
+                            if i & 1 == 0 { -e[0] } else { e[0] },
+                            if i & 2 == 0 { -e[1] } else { e[1] },
+                            if i & 4 == 0 { -e[2] } else { e[2] },
+                        ];
+                        a.push(apply(&r, c));
+                    }
+                    for _ in 0..40 {
+                        let u = [
+                            (2.0 * lcg(&mut s) - 1.0) * e[0] * 0.9,
+                            (2.0 * lcg(&mut s) - 1.0) * e[1] * 0.9,
+                            (2.0 * lcg(&mut s) - 1.0) * e[2] * 0.9,
+                        ];
+                        a.push(apply(&r, u));
+                    }
+                    let p = pts(&a);
+                    let h = hull_of(&p);
+                    let vol = 8.0 * e[0] * e[1] * e[2];
+                    let ar = 8.0 * (e[0] * e[1] + e[1] * e[2] + e[2] * e[0]);
+                    let tol = if Real::EPSILON > 1e-10 { 2e-6 } else { 1e-6 };
+                    let bv = obb::tight_of(&p, &h, ObbCriterion::Volume).unwrap();
+                    let ba = obb::tight_of(&p, &h, ObbCriterion::Area).unwrap();
+                    check_box("tight", &bv, &p);
+                    check_box("tight_area", &ba, &p);
+                    assert!(
+                        (volume(&bv) - vol).abs() <= tol * vol,
+                        "case {case}: tight volume {} vs {vol}",
+                        volume(&bv)
+                    );
+                    assert!(
+                        (area(&ba) - ar).abs() <= tol * ar,
+                        "case {case}: tight_area area {} vs {ar}",
+                        area(&ba)
+                    );
+                    // The fast box and DiTO find this one too (corners are extremal points).
+                    let bf = obb::fast(&p).unwrap();
+                    assert!(
+                        area(&bf) <= ar * 1.01,
+                        "case {case}: fast area {}",
+                        area(&bf)
+                    );
+                }
+            }
+
+            /// Rotating the input rotates the box: the tight boxes' measures do not change
+            /// (up to the f32 rounding of the rotated points and the local search).
+            #[test]
+            fn rotation_equivariance() {
+                let mut s = 3u64;
+                // An irregular blob: anisotropic noise, no symmetry.
+                let base: Vec<[f64; 3]> = (0..400)
+                    .map(|_| {
+                        let u = [lcg(&mut s) - 0.5, lcg(&mut s) - 0.5, lcg(&mut s) - 0.5];
+                        let r2 = u[0] * u[0] + u[1] * u[1] + u[2] * u[2];
+                        let k = 1.0 / (0.3 + r2.sqrt());
+                        [u[0] * 4.0 * k, u[1] * 2.0 * k + 0.3 * u[0], u[2] * k]
+                    })
+                    .collect();
+                let p0 = pts(&base);
+                let h0 = hull_of(&p0);
+                let v0 = volume(&obb::tight_of(&p0, &h0, ObbCriterion::Volume).unwrap());
+                let a0 = area(&obb::tight_of(&p0, &h0, ObbCriterion::Area).unwrap());
+                let pc0 = volume(&obb::pca(&p0).unwrap());
+                for i in 0..6 {
+                    let q = [
+                        lcg(&mut s) - 0.5,
+                        lcg(&mut s) - 0.5,
+                        lcg(&mut s) - 0.5,
+                        lcg(&mut s) - 0.5,
+                    ];
+                    let r = rot(q);
+                    let p: Vec<Vec3> = base.iter().map(|&x| v(apply(&r, x))).collect();
+                    let h = hull_of(&p);
+                    let v1 = volume(&obb::tight_of(&p, &h, ObbCriterion::Volume).unwrap());
+                    let a1 = area(&obb::tight_of(&p, &h, ObbCriterion::Area).unwrap());
+                    let pc1 = volume(&obb::pca(&p).unwrap());
+                    assert!(
+                        (v1 / v0 - 1.0).abs() < 2e-3,
+                        "rotation {i}: tight {v1} vs {v0}"
+                    );
+                    assert!(
+                        (a1 / a0 - 1.0).abs() < 2e-3,
+                        "rotation {i}: tight_area {a1} vs {a0}"
+                    );
+                    assert!(
+                        (pc1 / pc0 - 1.0).abs() < 1e-3,
+                        "rotation {i}: pca {pc1} vs {pc0}"
+                    );
+                }
+            }
+
+            /// The shared meshes: containment, valid axes, flat meshes flat, tight ≤ others.
+            #[test]
+            fn shared_meshes() {
+                let files = obj_points::mesh_files();
+                for path in files {
+                    let name = path.file_name().unwrap().to_string_lossy().to_string();
+                    let a = obj_points::referenced_points(&path);
+                    let p = pts(&a);
+                    let flat = a.iter().all(|x| x[2] == 0.0);
+                    let boxes = all_boxes(&p);
+                    let vmin = boxes
+                        .iter()
+                        .map(|(_, b)| volume(b))
+                        .fold(f64::INFINITY, f64::min);
+                    let amin = boxes
+                        .iter()
+                        .map(|(_, b)| area(b))
+                        .fold(f64::INFINITY, f64::min);
+                    for (m, b) in &boxes {
+                        check_box(&format!("{name}/{m}"), b, &p);
+                        if flat {
+                            assert_eq!(b.half.min_element(), 0.0, "{name}/{m}: {b:?}");
+                        }
+                        if *m == "tight" && !flat {
+                            assert!(
+                                volume(b) <= vmin * (1.0 + 1e-6),
+                                "{name}/tight: {} vs {vmin}",
+                                volume(b)
+                            );
+                        }
+                        if *m == "tight_area" {
+                            assert!(
+                                area(b) <= amin * (1.0 + 1e-6),
+                                "{name}/tight_area: {} vs {amin}",
+                                area(b)
+                            );
+                        }
+                    }
+                }
+            }
+        }
+    };
+}
+
+twin!(f32_twin, f32);
+twin!(f64_twin, f64);
