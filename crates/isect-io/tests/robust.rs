@@ -104,7 +104,7 @@ proptest! {
 
     #[test]
     fn mutated_files_never_panic(
-        seed in 0usize..8,
+        seed in 0usize..64,
         edits in prop::collection::vec(edit(), 1..6),
         other in 0usize..4,
     ) {
@@ -130,7 +130,7 @@ proptest! {
 fn every_truncation_of_every_seed_fails_cleanly() {
     for (name, format, bytes) in common::seeds() {
         let full = load_bytes(&bytes, format, name).unwrap();
-        assert_eq!(full.triangles.len(), 2, "{name}");
+        assert!(!full.triangles.is_empty(), "{name}");
         for cut in 0..bytes.len() {
             // A prefix never loads as a partial mesh; only cutting trailing whitespace may
             // leave the same mesh. Except OBJ: it declares no counts, so a file cut at a line
@@ -148,5 +148,24 @@ fn every_truncation_of_every_seed_fails_cleanly() {
                 }
             }
         }
+    }
+}
+
+/// Writes the seed files into the fuzz corpora (`fuzz/corpus/load_<format>/`, which git
+/// ignores): `cargo test -p isect-io --test robust -- --ignored write_fuzz_seeds`.
+#[test]
+#[ignore]
+fn write_fuzz_seeds() {
+    let root = concat!(env!("CARGO_MANIFEST_DIR"), "/../../fuzz/corpus");
+    for (name, format, bytes) in common::seeds() {
+        let target = match format {
+            Format::Obj => "load_obj",
+            Format::Ply => "load_ply",
+            Format::Stl => "load_stl",
+            Format::Gltf => "load_gltf",
+        };
+        let dir = std::path::Path::new(root).join(target);
+        std::fs::create_dir_all(&dir).unwrap();
+        std::fs::write(dir.join(format!("seed_{name}")), bytes).unwrap();
     }
 }

@@ -164,23 +164,7 @@ fn gltf_node_transforms_are_applied() {
 
 #[test]
 fn gltf_strips_fans_and_hierarchy() {
-    use base64::Engine as _;
-    // 4 positions; a strip 0 1 2 3, a fan 0 1 2 3 and a line primitive (skipped); node 0 has
-    // the mesh and a child node 1 that instances it again translated by (0,0,1).
-    let mut b = Vec::new();
-    for c in [0.0f32, 0., 0., 1., 0., 0., 0., 1., 0., 1., 1., 0.] {
-        b.extend_from_slice(&c.to_le_bytes());
-    }
-    let uri = base64::engine::general_purpose::STANDARD.encode(&b);
-    let json = format!(
-        r#"{{"asset":{{"version":"2.0"}},"scenes":[{{"nodes":[0]}}],
-"nodes":[{{"mesh":0,"children":[1]}},{{"mesh":0,"translation":[0,0,1]}}],
-"meshes":[{{"primitives":[{{"attributes":{{"POSITION":0}},"mode":5}},
-  {{"attributes":{{"POSITION":0}},"mode":6}},{{"attributes":{{"POSITION":0}},"mode":1}}]}}],
-"buffers":[{{"uri":"data:application/gltf-buffer;base64,{uri}","byteLength":48}}],
-"bufferViews":[{{"buffer":0,"byteLength":48}}],
-"accessors":[{{"bufferView":0,"componentType":5126,"count":4,"type":"VEC3"}}]}}"#
-    );
+    let json = common::gltf_strips_fans_hierarchy();
     let got = load_bytes(json.as_bytes(), Format::Gltf, "s.gltf").unwrap();
     assert_eq!(
         got.vertices.len(),

@@ -335,6 +335,27 @@ pub fn glb(json: &str, bin: &[u8]) -> Vec<u8> {
     out
 }
 
+/// A glTF with 4 shared positions, a strip 0 1 2 3, a fan 0 1 2 3 and a line primitive
+/// (skipped); node 0 has the mesh and a child node 1 that instances it again translated by
+/// (0, 0, 1).
+pub fn gltf_strips_fans_hierarchy() -> String {
+    use base64::Engine as _;
+    let mut b = Vec::new();
+    for c in [0.0f32, 0., 0., 1., 0., 0., 0., 1., 0., 1., 1., 0.] {
+        b.extend_from_slice(&c.to_le_bytes());
+    }
+    let uri = base64::engine::general_purpose::STANDARD.encode(&b);
+    format!(
+        r#"{{"asset":{{"version":"2.0"}},"scenes":[{{"nodes":[0]}}],
+"nodes":[{{"mesh":0,"children":[1]}},{{"mesh":0,"translation":[0,0,1]}}],
+"meshes":[{{"primitives":[{{"attributes":{{"POSITION":0}},"mode":5}},
+  {{"attributes":{{"POSITION":0}},"mode":6}},{{"attributes":{{"POSITION":0}},"mode":1}}]}}],
+"buffers":[{{"uri":"data:application/gltf-buffer;base64,{uri}","byteLength":48}}],
+"bufferViews":[{{"buffer":0,"byteLength":48}}],
+"accessors":[{{"bufferView":0,"componentType":5126,"count":4,"type":"VEC3"}}]}}"#
+    )
+}
+
 /// Seed files of every format for the robustness tests and the fuzz corpora.
 pub fn seeds() -> Vec<(&'static str, isect_io::Format, Vec<u8>)> {
     use isect_io::Format::*;
@@ -359,5 +380,10 @@ pub fn seeds() -> Vec<(&'static str, isect_io::Format, Vec<u8>)> {
         ("stl_binary", Stl, stl_binary_solid_header(&m)),
         ("gltf_embedded", Gltf, gj.into_bytes()),
         ("glb", Gltf, glb(&gb, &bin)),
+        (
+            "gltf_hierarchy",
+            Gltf,
+            gltf_strips_fans_hierarchy().into_bytes(),
+        ),
     ]
 }
