@@ -425,7 +425,7 @@ macro_rules! twin {
                         if what == "square with duplicates" && name.starts_with("tight") {
                             assert!((area(&b) - 2.0).abs() < 1e-5, "{what}/{name}: {b:?}");
                         }
-                        if what == "cube corners" && name != "pca" {
+                        if what == "cube corners" && !name.starts_with("pca") {
                             assert!((volume(&b) - 1.0).abs() < 1e-5, "{what}/{name}: {b:?}");
                         }
                     }
@@ -470,7 +470,7 @@ macro_rules! twin {
                     let h = hull_of(&p);
                     let vol = 8.0 * e[0] * e[1] * e[2];
                     let ar = 8.0 * (e[0] * e[1] + e[1] * e[2] + e[2] * e[0]);
-                    let tol = if Real::EPSILON > 1e-10 { 2e-6 } else { 1e-6 };
+                    let tol = 1e-6;
                     let bv = obb::tight_of(&p, &h, ObbCriterion::Volume).unwrap();
                     let ba = obb::tight_of(&p, &h, ObbCriterion::Area).unwrap();
                     check_box("tight", &bv, &p);

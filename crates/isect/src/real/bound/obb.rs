@@ -306,6 +306,18 @@ fn project_extremes(
 /// same for every point and an axis along it give exactly zero error, hence a zero
 /// half-extent for flat axis-aligned input.
 fn finalize(points: &[Vec3], sc: &Scan, axes: [DVec3; 3]) -> Result<Final, BoundError> {
+    finalize_with(points, sc, axes, false)
+}
+
+/// [`finalize`]; with `precise`, the pass runs in `f64` in both twins (in the `f32` twin this
+/// takes the error bound from about `5·2⁻²⁴` to `5·2⁻⁵³` of the box's size, for a slower
+/// pass; the extreme indices are then not tracked).
+fn finalize_with(
+    points: &[Vec3],
+    sc: &Scan,
+    axes: [DVec3; 3],
+    precise: bool,
+) -> Result<Final, BoundError> {
     let overflow = BoundError::Overflow {
         precision: PRECISION,
     };
@@ -315,22 +327,42 @@ fn finalize(points: &[Vec3], sc: &Scan, axes: [DVec3; 3]) -> Result<Final, Bound
     if !o.is_finite() {
         return Err(overflow);
     }
-    let (vlo, vhi, lo_idx, hi_idx) = project_extremes(points, o, &a);
+    let precise = precise && Real::EPSILON > 1e-10;
+    let (vlo, vhi, lo_idx, hi_idx, u) = if precise {
+        let od = d3(o);
+        let af = [d3(a[0]), d3(a[1]), d3(a[2])];
+        let mut lo = DVec3::splat(f64::INFINITY);
+        let mut hi = DVec3::splat(f64::NEG_INFINITY);
+        for &p in points {
+            let d = d3(p) - od;
+            let s = DVec3::new(d.dot(af[0]), d.dot(af[1]), d.dot(af[2]));
+            lo = lo.min(s);
+            hi = hi.max(s);
+        }
+        (lo, hi, [0; 3], [0; 3], f64::EPSILON * 0.5)
+    } else {
+        let (lo, hi, li, hi_i) = project_extremes(points, o, &a);
+        (d3(lo), d3(hi), li, hi_i, Real::EPSILON as f64 * 0.5)
+    };
     if !(vlo.is_finite() && vhi.is_finite()) {
         return Err(overflow);
     }
-    let dmax = d3((sc.lo - o).abs().max((sc.hi - o).abs()));
     let od = d3(o);
+    // Bounds every |p_j − o_j| as rounded in the pass (the rounding is monotone).
+    let dmax = (d3(sc.lo) - od).abs().max((d3(sc.hi) - od).abs());
     let o_tiny = (0..3).any(|j| od[j] != 0.0 && od[j].abs() < TINY_COORD as f64);
     let tiny = sc.tiny || o_tiny;
-    let u = Real::EPSILON as f64 * 0.5;
-    let sub = Real::from_bits(1) as f64;
+    let sub = if precise {
+        f64::from_bits(1)
+    } else {
+        Real::from_bits(1) as f64
+    };
     let e64 = f64::EPSILON * 0.5;
     let af = [d3(a[0]), d3(a[1]), d3(a[2])];
     // Centre: o + Σ a_k · mid_k.
     let mut cf = od;
     for k in 0..3 {
-        cf += af[k] * (0.5 * vlo[k] as f64 + 0.5 * vhi[k] as f64);
+        cf += af[k] * (0.5 * vlo[k] + 0.5 * vhi[k]);
     }
     let c = r3(cf);
     if !c.is_finite() {
@@ -346,7 +378,7 @@ fn finalize(points: &[Vec3], sc: &Scan, axes: [DVec3; 3]) -> Result<Final, Bound
         let t = co.dot(af[k]);
         let e_t = 5.0 * e64 * co.abs().dot(af[k].abs())
             + if tiny_t { 4.0 * f64::from_bits(1) } else { 0.0 };
-        let reach = (vhi[k] as f64 - t).max(t - vlo[k] as f64).max(0.0);
+        let reach = (vhi[k] - t).max(t - vlo[k]).max(0.0);
         let need = (reach + e_pass + e_t) * (1.0 + 8.0 * e64);
         let h = round_up(need);
         if !h.is_finite() || !need.is_finite() {
@@ -354,7 +386,7 @@ fn finalize(points: &[Vec3], sc: &Scan, axes: [DVec3; 3]) -> Result<Final, Bound
         }
         half[k] = h;
     }
-    let len = d3(vhi) - d3(vlo);
+    let len = vhi - vlo;
     Ok(Final {
         obb: Obb {
             center: c,
@@ -392,10 +424,10 @@ fn less(a: Score, b: Score) -> bool {
     a.0 < b.0 || (a.0 == b.0 && a.1 < b.1)
 }
 
-/// `a` improves on `b` by more than a relative `1e-12` (so local searches terminate).
+/// `a` improves on `b` by more than a relative `1e-10` (so local searches terminate).
 #[inline]
 fn improves(a: Score, b: Score) -> bool {
-    a.0 < b.0 - 1e-12 * b.0.abs() || (a.0 <= b.0 && a.1 < b.1 - 1e-12 * b.1.abs())
+    a.0 < b.0 - 1e-10 * b.0.abs() || (a.0 <= b.0 && a.1 < b.1 - 1e-10 * b.1.abs())
 }
 
 /// Lengths of the box with `axes` around `pts`.
@@ -989,10 +1021,13 @@ fn calipers(p: &[[f64; 2]], h: f64, crit: ObbCriterion) -> (Score, [f64; 2]) {
         };
         return (score_of(DVec3::new(l, 0.0, h), crit), dir);
     }
-    let dot = |a: [f64; 2], b: [f64; 2]| a[0] * b[0] + a[1] * b[1];
+    #[inline(always)]
+    fn dot(a: [f64; 2], b: [f64; 2]) -> f64 {
+        a[0] * b[0] + a[1] * b[1]
+    }
     let edge = |i: usize| {
         let a = p[i];
-        let b = p[(i + 1) % m];
+        let b = p[if i + 1 == m { 0 } else { i + 1 }];
         let d = [b[0] - a[0], b[1] - a[1]];
         let l = (d[0] * d[0] + d[1] * d[1]).sqrt();
         if l > 0.0 {
@@ -1001,37 +1036,38 @@ fn calipers(p: &[[f64; 2]], h: f64, crit: ObbCriterion) -> (Score, [f64; 2]) {
             [1.0, 0.0]
         }
     };
+    let next = |i: usize| if i + 1 == m { 0 } else { i + 1 };
     let e = edge(0);
     let nrm = [-e[1], e[0]];
-    let arg = |f: &dyn Fn(usize) -> f64| {
-        let mut best = 0;
-        for i in 1..m {
-            if f(i) > f(best) {
-                best = i;
-            }
+    let (mut jmax, mut jmin, mut kn) = (0, 0, 0);
+    for i in 1..m {
+        if dot(p[i], e) > dot(p[jmax], e) {
+            jmax = i;
         }
-        best
-    };
-    let mut jmax = arg(&|i| dot(p[i], e));
-    let mut jmin = arg(&|i| -dot(p[i], e));
-    let mut kn = arg(&|i| dot(p[i], nrm));
+        if dot(p[i], e) < dot(p[jmin], e) {
+            jmin = i;
+        }
+        if dot(p[i], nrm) > dot(p[kn], nrm) {
+            kn = i;
+        }
+    }
     let mut best = (score_of(DVec3::splat(f64::INFINITY), crit), e);
     for i in 0..m {
         let e = edge(i);
         let nrm = [-e[1], e[0]];
         let mut steps = 0;
-        while steps < m && dot(p[(jmax + 1) % m], e) >= dot(p[jmax], e) {
-            jmax = (jmax + 1) % m;
+        while steps < m && dot(p[next(jmax)], e) >= dot(p[jmax], e) {
+            jmax = next(jmax);
             steps += 1;
         }
         steps = 0;
-        while steps < m && dot(p[(jmin + 1) % m], e) <= dot(p[jmin], e) {
-            jmin = (jmin + 1) % m;
+        while steps < m && dot(p[next(jmin)], e) <= dot(p[jmin], e) {
+            jmin = next(jmin);
             steps += 1;
         }
         steps = 0;
-        while steps < m && dot(p[(kn + 1) % m], nrm) >= dot(p[kn], nrm) {
-            kn = (kn + 1) % m;
+        while steps < m && dot(p[next(kn)], nrm) >= dot(p[kn], nrm) {
+            kn = next(kn);
             steps += 1;
         }
         let a = dot(p[jmax], e) - dot(p[jmin], e);
@@ -1087,7 +1123,7 @@ fn project_hull(pts: &[DVec3], u: DVec3, v: DVec3, w: DVec3, sc: &mut Scratch) -
         sc.hull.clear();
         return 0.0;
     }
-    if sc.proj.len() > 32 {
+    if sc.proj.len() > 128 {
         // The octagon, counter-clockwise: +x, +x+y, +y, −x+y, −x, −x−y, −y, +x−y.
         let oct = [
             ext[0], ext[4], ext[2], ext[7], ext[1], ext[5], ext[3], ext[6],
@@ -1308,7 +1344,7 @@ fn refine(
     rounds: usize,
     nm_evals: usize,
 ) -> (Score, [DVec3; 3]) {
-    let (mut best, mut axes) = descend(pts, axes, crit, sc, 60);
+    let (mut best, mut axes) = descend(pts, axes, crit, sc, 15);
     for _ in 0..rounds {
         let act = active_set(pts, &axes, 0.1);
         let (_, a) = nelder_mead(&act, axes, crit, 0.02, nm_evals);
@@ -1316,7 +1352,7 @@ fn refine(
         if !improves(s, best) {
             break;
         }
-        let (s2, a2) = descend(pts, a, crit, sc, 60);
+        let (s2, a2) = descend(pts, a, crit, sc, 15);
         if improves(s2, s) {
             best = s2;
             axes = a2;
@@ -1520,10 +1556,10 @@ pub fn tight_of(points: &[Vec3], hull: &Hull, crit: ObbCriterion) -> Result<Obb,
     } else {
         tight_axes(&hv, hull, d3(sc.hi) - d3(sc.lo), crit)
     };
-    let f = finalize(points, &sc, axes)?;
+    let f = finalize_with(points, &sc, axes, true)?;
     let aabb_len = d3(sc.hi) - d3(sc.lo);
     if less(score_of(aabb_len, crit), score_of(f.len, crit)) {
-        aabb_box(points, &sc)
+        Ok(finalize_with(points, &sc, [DVec3::X, DVec3::Y, DVec3::Z], true)?.obb)
     } else {
         Ok(f.obb)
     }
@@ -1614,7 +1650,7 @@ fn tight_axes(hv: &[DVec3], hull: &Hull, aabb_len: DVec3, crit: ObbCriterion) ->
         }
     }
     let mut top: Vec<(Score, [DVec3; 3])> = Vec::new();
-    const TOP: usize = 4;
+    const TOP: usize = 3;
     let push_top = |top: &mut Vec<(Score, [DVec3; 3])>, s: Score, a: [DVec3; 3]| {
         if top.len() < TOP || less(s, top[top.len() - 1].0) {
             let pos = top.iter().position(|t| less(s, t.0)).unwrap_or(top.len());
@@ -1622,9 +1658,20 @@ fn tight_axes(hv: &[DVec3], hull: &Hull, aabb_len: DVec3, crit: ObbCriterion) ->
             top.truncate(TOP);
         }
     };
+    // Subsets of the hull's vertices: extreme along 24 and 160 spread directions.
+    let small = extreme_subset(hv, &sphere_dirs(16));
+    let medium = if hv.len() > 400 {
+        extreme_subset(hv, &sphere_dirs(160))
+    } else {
+        Vec::new()
+    };
+    // Each seed as is and after a descent on the medium subset, scored on the hull.
     for a in seeds {
-        let r = descend(hv, a, crit, &mut sc, 60);
-        push_top(&mut top, r.0, r.1);
+        push_top(&mut top, score_axes(hv, &a, crit), a);
+        if !medium.is_empty() {
+            let (_, b) = descend(&medium, a, crit, &mut sc, 30);
+            push_top(&mut top, score_axes(hv, &b, crit), b);
+        }
     }
     // Face normals, best first by a lower bound: the best rectangle about a normal over a
     // subset of the hull's vertices scores no more than over all of them, so a normal whose
@@ -1662,12 +1709,6 @@ fn tight_axes(hv: &[DVec3], hull: &Hull, aabb_len: DVec3, crit: ObbCriterion) ->
         let u0 = any_perp(n);
         [n, u0, n.cross(u0)]
     };
-    let small = extreme_subset(hv, &sphere_dirs(24));
-    let medium = if hv.len() > 400 {
-        extreme_subset(hv, &sphere_dirs(160))
-    } else {
-        Vec::new()
-    };
     let mut lb: Vec<(Score, usize)> = normals
         .iter()
         .enumerate()
@@ -1690,7 +1731,7 @@ fn tight_axes(hv: &[DVec3], hull: &Hull, aabb_len: DVec3, crit: ObbCriterion) ->
         }
     }
     for (s, a) in top {
-        let r = refine(hv, a, crit, &mut sc, 4, 150);
+        let r = refine(hv, a, crit, &mut sc, 2, 120);
         consider(s, a, &mut best, &mut best_axes);
         consider(r.0, r.1, &mut best, &mut best_axes);
     }
