@@ -546,6 +546,7 @@ macro_rules! twin {
             #[test]
             fn shared_meshes() {
                 let files = obj_points::mesh_files();
+                let count = files.len();
                 for path in files {
                     let name = path.file_name().unwrap().to_string_lossy().to_string();
                     let a = obj_points::referenced_points(&path);

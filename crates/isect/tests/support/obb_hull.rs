@@ -2,7 +2,7 @@
 //! it stands in for `bound::hull::quickhull` until that lands, to steer the tight-box search.
 //! The OBB functions fit their box to every input point whatever hull they are given, so an
 //! inexact hull here can only loosen a box, never break containment.
-#![allow(dead_code)]
+#![allow(dead_code, clippy::needless_range_loop)]
 
 use std::collections::HashMap;
 

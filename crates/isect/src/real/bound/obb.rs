@@ -488,17 +488,16 @@ fn sym_eigen(m: [[f64; 3]; 3]) -> [DVec3; 3] {
             let c = 1.0 / (t * t + 1.0).sqrt();
             let s = t * c;
             // A ← JᵀAJ with J the rotation in the (p, q) plane.
-            for k in 0..3 {
-                let akp = a[k][p];
-                let akq = a[k][q];
-                a[k][p] = c * akp - s * akq;
-                a[k][q] = s * akp + c * akq;
+            for row in a.iter_mut() {
+                let akp = row[p];
+                let akq = row[q];
+                row[p] = c * akp - s * akq;
+                row[q] = s * akp + c * akq;
             }
+            let (rp, rq) = (a[p], a[q]);
             for k in 0..3 {
-                let apk = a[p][k];
-                let aqk = a[q][k];
-                a[p][k] = c * apk - s * aqk;
-                a[q][k] = s * apk + c * aqk;
+                a[p][k] = c * rp[k] - s * rq[k];
+                a[q][k] = s * rp[k] + c * rq[k];
             }
             a[p][q] = 0.0;
             a[q][p] = 0.0;
@@ -1085,6 +1084,11 @@ fn calipers(p: &[[f64; 2]], h: f64, crit: ObbCriterion) -> (Score, [f64; 2]) {
 struct Scratch {
     proj: Vec<[f64; 2]>,
     hull: Vec<[f64; 2]>,
+    stamp: Vec<u32>,
+    epoch: u32,
+    hint: usize,
+    hint2: usize,
+    hint_u: usize,
 }
 
 /// Projects `pts` on the plane spanned by the unit, orthogonal `u` and `v` and returns the
@@ -1158,56 +1162,433 @@ fn project_hull(pts: &[DVec3], u: DVec3, v: DVec3, w: DVec3, sc: &mut Scratch) -
     whi - wlo
 }
 
+/// Half-edge topology of a closed, triangulated convex polytope: the silhouette in any
+/// direction is then a walk along its edges (no projection of every vertex, no sort).
+struct Topo {
+    v: Vec<DVec3>,
+    f: Vec<[u32; 3]>,
+    /// Area normal of each face (outward).
+    fnorm: Vec<DVec3>,
+    /// The opposite half-edge of each half-edge `3·face + k` (from `f[k]` to `f[k+1]`).
+    twin: Vec<u32>,
+    /// Vertex adjacency (CSR): neighbours of vertex `i` are `nb[start[i]..start[i + 1]]`.
+    start: Vec<u32>,
+    nb: Vec<u32>,
+    /// Outgoing half-edge of each adjacency entry (`nb[j]` is its head).
+    out: Vec<u32>,
+}
+
+impl Topo {
+    /// The topology of `faces` over `v`; `None` unless every half-edge has exactly one twin.
+    fn new(v: &[DVec3], faces: &[[u32; 3]]) -> Option<Topo> {
+        let n = v.len();
+        if faces.is_empty() || n < 4 || faces.len() > (u32::MAX / 3) as usize {
+            return None;
+        }
+        let mut start = vec![0u32; n + 1];
+        for f in faces {
+            for k in 0..3 {
+                let a = *f.get(k)? as usize;
+                if a >= n {
+                    return None;
+                }
+                start[a + 1] += 1;
+            }
+        }
+        for i in 0..n {
+            start[i + 1] += start[i];
+        }
+        // Outgoing half-edges per vertex.
+        let mut fill = start.clone();
+        let mut out = vec![0u32; 3 * faces.len()];
+        for (fi, f) in faces.iter().enumerate() {
+            for (k, &a) in f.iter().enumerate() {
+                let a = a as usize;
+                out[fill[a] as usize] = (3 * fi + k) as u32;
+                fill[a] += 1;
+            }
+        }
+        let head = |h: u32| {
+            let (fi, k) = ((h / 3) as usize, (h % 3) as usize);
+            faces[fi][(k + 1) % 3]
+        };
+        let mut twin = vec![u32::MAX; 3 * faces.len()];
+        let mut nb = vec![0u32; 3 * faces.len()];
+        for (fi, f) in faces.iter().enumerate() {
+            for k in 0..3 {
+                let h = (3 * fi + k) as u32;
+                let (a, b) = (f[k], f[(k + 1) % 3]);
+                let list = &out[start[b as usize] as usize..start[b as usize + 1] as usize];
+                let mut found = u32::MAX;
+                for &g in list {
+                    if head(g) == a {
+                        if found != u32::MAX {
+                            return None;
+                        }
+                        found = g;
+                    }
+                }
+                if found == u32::MAX {
+                    return None;
+                }
+                twin[h as usize] = found;
+            }
+        }
+        for i in 0..n {
+            for j in start[i]..start[i + 1] {
+                nb[j as usize] = head(out[j as usize]);
+            }
+        }
+        let fnorm = faces
+            .iter()
+            .map(|f| {
+                let (a, b, c) = (v[f[0] as usize], v[f[1] as usize], v[f[2] as usize]);
+                (b - a).cross(c - a)
+            })
+            .collect();
+        Some(Topo {
+            v: v.to_vec(),
+            f: faces.to_vec(),
+            fnorm,
+            twin,
+            start,
+            nb,
+            out,
+        })
+    }
+
+    /// The largest `p·d` over the vertices, by ascent along edges from `hint` (a linear
+    /// function has no local maximum on a convex polytope's edge graph but the global one);
+    /// `hint` is updated to the vertex found.
+    fn support(&self, d: DVec3, hint: &mut usize) -> f64 {
+        let mut cur = (*hint).min(self.v.len() - 1);
+        let mut val = self.v[cur].dot(d);
+        for _ in 0..self.v.len() {
+            let mut moved = false;
+            for j in self.start[cur]..self.start[cur + 1] {
+                let w = self.nb[j as usize] as usize;
+                let s = self.v[w].dot(d);
+                if s > val {
+                    val = s;
+                    cur = w;
+                    moved = true;
+                }
+            }
+            if !moved {
+                break;
+            }
+        }
+        *hint = cur;
+        val
+    }
+
+    /// The silhouette seen along `w`, projected on `(u, v)` (with `u × v = w`), counter-
+    /// clockwise, made convex; `false` when the walk does not close (the caller falls back).
+    /// Only the faces around the silhouette are classified (lazily, stamped per walk): the walk
+    /// starts at the vertex extreme along `u`, which is on the silhouette.
+    fn silhouette(&self, w: DVec3, u: DVec3, v: DVec3, sc: &mut Scratch) -> bool {
+        let nf = self.f.len();
+        if sc.stamp.len() != nf {
+            sc.stamp.clear();
+            sc.stamp.resize(nf, 0);
+            sc.epoch = 0;
+        }
+        sc.epoch += 1;
+        if sc.epoch >= u32::MAX / 2 {
+            sc.stamp.iter_mut().for_each(|x| *x = 0);
+            sc.epoch = 1;
+        }
+        let epoch = sc.epoch;
+        let fnorm = &self.fnorm;
+        let stamp = &mut sc.stamp;
+        let mut front = |fi: usize| -> bool {
+            let st = stamp[fi];
+            if st >> 1 == epoch {
+                st & 1 == 1
+            } else {
+                let f = fnorm[fi].dot(w) > 0.0;
+                stamp[fi] = (epoch << 1) | f as u32;
+                f
+            }
+        };
+        let face = |h: u32| (h / 3) as usize;
+        let next = |h: u32| if h % 3 == 2 { h - 2 } else { h + 1 };
+        // A boundary half-edge out of the vertex extreme along u.
+        let mut hint = sc.hint_u;
+        self.support(u, &mut hint);
+        sc.hint_u = hint;
+        let mut startp = u32::MAX;
+        for j in self.start[hint]..self.start[hint + 1] {
+            let g = self.out[j as usize];
+            if front(face(g)) && !front(face(self.twin[g as usize])) {
+                startp = g;
+                break;
+            }
+        }
+        if startp == u32::MAX {
+            'find: for fi in 0..nf {
+                if front(fi) {
+                    for k in 0..3 {
+                        let h = (3 * fi + k) as u32;
+                        if !front(face(self.twin[h as usize])) {
+                            startp = h;
+                            break 'find;
+                        }
+                    }
+                }
+            }
+        }
+        if startp == u32::MAX {
+            return false;
+        }
+        sc.proj.clear();
+        let mut h = startp;
+        let limit = 3 * nf;
+        let mut steps = 0;
+        loop {
+            let a = self.f[face(h)][(h % 3) as usize] as usize;
+            let p = self.v[a];
+            sc.proj.push([p.dot(u), p.dot(v)]);
+            let mut g = next(h);
+            let mut guard = 0;
+            while front(face(self.twin[g as usize])) {
+                g = next(self.twin[g as usize]);
+                guard += 1;
+                if guard > limit {
+                    return false;
+                }
+            }
+            h = g;
+            steps += 1;
+            if h == startp {
+                break;
+            }
+            if steps > limit {
+                return false;
+            }
+        }
+        convexify(&sc.proj, &mut sc.hull);
+        true
+    }
+}
+
+/// A convex, counter-clockwise polygon from a counter-clockwise cycle that is convex up to
+/// rounding: a Graham scan over the cycle from its lowest vertex (drops repeated, collinear
+/// and reflex vertices).
+fn convexify(cyc: &[[f64; 2]], out: &mut Vec<[f64; 2]>) {
+    out.clear();
+    let n = cyc.len();
+    if n == 0 {
+        return;
+    }
+    let mut s = 0;
+    for i in 1..n {
+        if cyc[i][1] < cyc[s][1] || (cyc[i][1] == cyc[s][1] && cyc[i][0] < cyc[s][0]) {
+            s = i;
+        }
+    }
+    for j in 0..n {
+        let p = cyc[(s + j) % n];
+        while out.len() >= 2 && cross2(out[out.len() - 2], out[out.len() - 1], p) <= 0.0 {
+            out.pop();
+        }
+        if out.last() != Some(&p) {
+            out.push(p);
+        }
+    }
+    while out.len() >= 3 && cross2(out[out.len() - 2], out[out.len() - 1], out[0]) <= 0.0 {
+        out.pop();
+    }
+}
+
+/// What a local search evaluates rotations on: a point set, or a convex polytope's topology
+/// (silhouettes by edge walks).
+#[derive(Clone, Copy)]
+enum Shape<'a> {
+    Points(&'a [DVec3]),
+    Hull(&'a Topo),
+}
+
+impl Shape<'_> {
+    fn pts(&self) -> &[DVec3] {
+        match self {
+            Shape::Points(p) => p,
+            Shape::Hull(t) => &t.v,
+        }
+    }
+}
+
 /// The best rotation of the box about its axis `k` (exact over rotations about that axis, by
 /// calipers on the projected hull): the new score and axes.
 fn rotate_about(
-    pts: &[DVec3],
+    sh: Shape,
     axes: &[DVec3; 3],
     k: usize,
     crit: ObbCriterion,
     sc: &mut Scratch,
 ) -> (Score, [DVec3; 3]) {
+    let inf = (f64::INFINITY, f64::INFINITY);
+    rotate_about_below(sh, axes, k, crit, sc, inf).unwrap_or((inf, *axes))
+}
+
+/// [`rotate_about`], giving up (`None`) as soon as a lower bound shows the result cannot
+/// beat `bound`: a large projected hull is first measured on every few of its vertices (a
+/// convex polygon inside it, so its best rectangle is no larger).
+fn rotate_about_below(
+    sh: Shape,
+    axes: &[DVec3; 3],
+    k: usize,
+    crit: ObbCriterion,
+    sc: &mut Scratch,
+    bound: Score,
+) -> Option<(Score, [DVec3; 3])> {
     let w = axes[k];
     let u0 = axes[(k + 1) % 3];
     let v0 = axes[(k + 2) % 3];
-    let h = project_hull(pts, u0, v0, w, sc);
+    let h = match sh {
+        Shape::Hull(t) if t.silhouette(w, u0, v0, sc) => {
+            let mut hint = sc.hint;
+            let hi = t.support(w, &mut hint);
+            let mut hint2 = sc.hint2;
+            let lo = -t.support(-w, &mut hint2);
+            sc.hint = hint;
+            sc.hint2 = hint2;
+            hi - lo
+        }
+        _ => project_hull(sh.pts(), u0, v0, w, sc),
+    };
+    let m = sc.hull.len();
+    if m > 96 && bound.0.is_finite() {
+        let step = m / 32;
+        sc.proj.clear();
+        sc.proj.extend(sc.hull.iter().step_by(step).copied());
+        if !less(calipers(&sc.proj, h, crit).0, bound) {
+            return None;
+        }
+    }
     let (s, e) = calipers(&sc.hull, h, crit);
     let u = u0 * e[0] + v0 * e[1];
     let v = v0 * e[0] - u0 * e[1];
     let mut out = *axes;
     out[(k + 1) % 3] = u;
     out[(k + 2) % 3] = v;
-    (s, out)
+    Some((s, out))
 }
 
 /// Coordinate descent over rotations about the box's own axes, each step exact (calipers),
 /// until no axis improves.
 fn descend(
-    pts: &[DVec3],
+    sh: Shape,
     axes: [DVec3; 3],
     crit: ObbCriterion,
     sc: &mut Scratch,
     max_steps: usize,
 ) -> (Score, [DVec3; 3]) {
     let mut axes = orthonormalize(axes);
-    let mut best = score_axes(pts, &axes, crit);
+    let mut best = score_axes(sh.pts(), &axes, crit);
     let mut stale = 0;
     let mut k = 0;
+    // Until one step has improved, all three axes must be tried; after that, a step leaves
+    // the box optimal about its axis, so two failures in a row mean all three are.
+    let mut need = 3;
     for _ in 0..max_steps {
-        let (s, a) = rotate_about(pts, &axes, k, crit, sc);
+        let (s, a) = rotate_about(sh, &axes, k, crit, sc);
         if improves(s, best) {
             best = s;
             axes = orthonormalize(a);
             stale = 0;
+            need = 2;
         } else {
             stale += 1;
-            if stale >= 3 {
+            if stale >= need {
                 break;
             }
         }
         k = (k + 1) % 3;
     }
     (best, axes)
+}
+
+/// The convex hull of a small point set (up to about a hundred points) as faces, by
+/// incremental insertion with exact orientation signs; `None` for flat sets.
+fn small_hull(p: &[DVec3]) -> Option<Vec<[u32; 3]>> {
+    let n = p.len();
+    if n < 4 {
+        return None;
+    }
+    let a3 = |i: usize| [p[i].x, p[i].y, p[i].z];
+    let o3 =
+        |a: usize, b: usize, c: usize, d: usize| crate::exact::orient3d(a3(a), a3(b), a3(c), a3(d));
+    // Initial tetrahedron.
+    let i0 = 0;
+    let i1 = (1..n).max_by(|&x, &y| {
+        (p[x] - p[i0])
+            .length_squared()
+            .total_cmp(&(p[y] - p[i0]).length_squared())
+    })?;
+    let d = p[i1] - p[i0];
+    let i2 = (0..n).max_by(|&x, &y| {
+        d.cross(p[x] - p[i0])
+            .length_squared()
+            .total_cmp(&d.cross(p[y] - p[i0]).length_squared())
+    })?;
+    let nrm = d.cross(p[i2] - p[i0]);
+    let i3 = (0..n)
+        .filter(|&x| o3(i0, i1, i2, x) != 0)
+        .max_by(|&x, &y| {
+            nrm.dot(p[x] - p[i0])
+                .abs()
+                .total_cmp(&nrm.dot(p[y] - p[i0]).abs())
+        })?;
+    let mut faces: Vec<[u32; 3]> = Vec::new();
+    let tet = [i0, i1, i2, i3];
+    for &(a, b, c, d) in &[(0, 1, 2, 3), (0, 3, 1, 2), (1, 3, 2, 0), (0, 2, 3, 1)] {
+        let (a, b, c, d) = (tet[a], tet[b], tet[c], tet[d]);
+        // The fourth vertex must lie below (inside).
+        if o3(a, b, c, d) > 0 {
+            faces.push([a as u32, b as u32, c as u32]);
+        } else {
+            faces.push([a as u32, c as u32, b as u32]);
+        }
+    }
+    let mut visible = Vec::new();
+    let mut edges: Vec<(u32, u32)> = Vec::new();
+    for q in 0..n {
+        if tet.contains(&q) {
+            continue;
+        }
+        visible.clear();
+        visible.extend(
+            faces
+                .iter()
+                .map(|f| o3(f[0] as usize, f[1] as usize, f[2] as usize, q) < 0),
+        );
+        if !visible.iter().any(|&x| x) {
+            continue;
+        }
+        edges.clear();
+        for (f, _) in faces.iter().zip(&visible).filter(|(_, &v)| v) {
+            for k in 0..3 {
+                edges.push((f[k], f[(k + 1) % 3]));
+            }
+        }
+        let horizon: Vec<(u32, u32)> = edges
+            .iter()
+            .copied()
+            .filter(|&(a, b)| !edges.contains(&(b, a)))
+            .collect();
+        let mut keep = Vec::with_capacity(faces.len());
+        for (f, &v) in faces.iter().zip(&visible) {
+            if !v {
+                keep.push(*f);
+            }
+        }
+        faces = keep;
+        for (a, b) in horizon {
+            faces.push([a, b, q as u32]);
+        }
+    }
+    Some(faces)
 }
 
 /// The box with axes `axes` rotated by the rotation vector `w` (Rodrigues).
@@ -1337,22 +1718,23 @@ fn active_set(pts: &[DVec3], axes: &[DVec3; 3], phi: f64) -> Vec<DVec3> {
 /// Local refinement: exact axis rotations, then Nelder–Mead over small rotations on the
 /// points near the box's faces, alternated until neither improves (scores on all of `pts`).
 fn refine(
-    pts: &[DVec3],
+    sh: Shape,
     axes: [DVec3; 3],
     crit: ObbCriterion,
     sc: &mut Scratch,
     rounds: usize,
     nm_evals: usize,
 ) -> (Score, [DVec3; 3]) {
-    let (mut best, mut axes) = descend(pts, axes, crit, sc, 15);
+    let pts = sh.pts();
+    let (mut best, mut axes) = descend(sh, axes, crit, sc, 15);
     for _ in 0..rounds {
-        let act = active_set(pts, &axes, 0.1);
+        let act = active_set(pts, &axes, 0.05);
         let (_, a) = nelder_mead(&act, axes, crit, 0.02, nm_evals);
         let s = score_axes(pts, &a, crit);
         if !improves(s, best) {
             break;
         }
-        let (s2, a2) = descend(pts, a, crit, sc, 15);
+        let (s2, a2) = descend(sh, a, crit, sc, 15);
         if improves(s2, s) {
             best = s2;
             axes = a2;
@@ -1378,7 +1760,7 @@ fn sphere_dirs(n: usize) -> Vec<DVec3> {
 }
 
 /// The points of `pts` extreme along each of `dirs` (both ends), without repeats.
-fn extreme_subset(pts: &[DVec3], dirs: &[DVec3]) -> Vec<DVec3> {
+fn extreme_subset(pts: &[DVec3], dirs: &[DVec3]) -> (Vec<DVec3>, Vec<usize>) {
     let mut idx = Vec::with_capacity(2 * dirs.len());
     for &d in dirs {
         let (mut lo, mut hi) = ((f64::INFINITY, 0usize), (f64::NEG_INFINITY, 0usize));
@@ -1396,7 +1778,7 @@ fn extreme_subset(pts: &[DVec3], dirs: &[DVec3]) -> Vec<DVec3> {
     }
     idx.sort_unstable();
     idx.dedup();
-    idx.into_iter().map(|i| pts[i]).collect()
+    (idx.iter().map(|&i| pts[i]).collect(), idx)
 }
 
 // =============================================================================================
@@ -1478,7 +1860,7 @@ pub fn fast(points: &[Vec3]) -> Result<Obb, BoundError> {
     let mut scratch = Scratch::default();
     let mut best: Option<(Score, [DVec3; 3])> = None;
     for c in cands.iter().take(3) {
-        let r = descend(&subset, c.1, crit, &mut scratch, 30);
+        let r = descend(Shape::Points(&subset), c.1, crit, &mut scratch, 30);
         if best.is_none_or(|b| less(r.0, b.0)) {
             best = Some(r);
         }
@@ -1497,7 +1879,7 @@ pub fn fast(points: &[Vec3]) -> Result<Obb, BoundError> {
             break;
         }
         subset = idx.iter().map(|&i| d3(points[i])).collect();
-        let (_, a) = descend(&subset, axes, crit, &mut scratch, 30);
+        let (_, a) = descend(Shape::Points(&subset), axes, crit, &mut scratch, 30);
         axes = a;
         let g = finalize(points, &sc, axes)?;
         if less(score_of(g.len, crit), score_of(f.len, crit)) {
@@ -1554,7 +1936,7 @@ pub fn tight_of(points: &[Vec3], hull: &Hull, crit: ObbCriterion) -> Result<Obb,
     let axes = if hv.len() < 2 {
         [DVec3::X, DVec3::Y, DVec3::Z]
     } else {
-        tight_axes(&hv, hull, d3(sc.hi) - d3(sc.lo), crit)
+        tight_axes(&hv, hull, crit)
     };
     let f = finalize_with(points, &sc, axes, true)?;
     let aabb_len = d3(sc.hi) - d3(sc.lo);
@@ -1565,46 +1947,45 @@ pub fn tight_of(points: &[Vec3], hull: &Hull, crit: ObbCriterion) -> Result<Obb,
     }
 }
 
-fn tight_axes(hv: &[DVec3], hull: &Hull, aabb_len: DVec3, crit: ObbCriterion) -> [DVec3; 3] {
+fn tight_axes(hv: &[DVec3], hull: &Hull, crit: ObbCriterion) -> [DVec3; 3] {
     let mut sc = Scratch::default();
-    // Degenerate hulls.
-    let (mut best, mut best_axes) = (
-        score_axes(hv, &[DVec3::X, DVec3::Y, DVec3::Z], crit),
-        [DVec3::X, DVec3::Y, DVec3::Z],
-    );
-    let _ = aabb_len;
-    let consider = |s: Score, a: [DVec3; 3], best: &mut Score, best_axes: &mut [DVec3; 3]| {
-        if less(s, *best) {
-            *best = s;
-            *best_axes = a;
+    let ident = [DVec3::X, DVec3::Y, DVec3::Z];
+    let mut best = (score_axes(hv, &ident, crit), ident);
+    let consider = |s: Score, a: [DVec3; 3], best: &mut (Score, [DVec3; 3])| {
+        if less(s, best.0) {
+            *best = (s, a);
         }
     };
-    // Segment.
+    // A segment: the box along it.
     if hull.dim <= 1 || hv.len() == 2 {
-        let (mut a, mut b, mut dm) = (hv[0], hv[0], -1.0);
-        for &p in hv {
-            let d = (p - hv[0]).length_squared();
-            if d > dm {
-                dm = d;
-                b = p;
-            }
-        }
-        for &p in hv {
-            let d = (p - b).length_squared();
-            if d > (a - b).length_squared() {
-                a = p;
-            }
-        }
-        let u = normalize_or_zero(b - a);
+        let a = hv[0];
+        let b = hv
+            .iter()
+            .copied()
+            .max_by(|x, y| {
+                (*x - a)
+                    .length_squared()
+                    .total_cmp(&(*y - a).length_squared())
+            })
+            .unwrap_or(a);
+        let c = hv
+            .iter()
+            .copied()
+            .max_by(|x, y| {
+                (*x - b)
+                    .length_squared()
+                    .total_cmp(&(*y - b).length_squared())
+            })
+            .unwrap_or(a);
+        let u = normalize_or_zero(b - c);
         if u != DVec3::ZERO {
             let v = any_perp(u);
             let ax = [u, v, u.cross(v)];
-            let s = score_axes(hv, &ax, crit);
-            consider(s, ax, &mut best, &mut best_axes);
+            consider(score_axes(hv, &ax, crit), ax, &mut best);
         }
-        return best_axes;
+        return best.1;
     }
-    // Plane normal for flat hulls: the largest-area fan triangle.
+    // A polygon: its normal, and the best rectangle about it.
     if hull.dim == 2 {
         let mut n = DVec3::ZERO;
         for i in 1..hv.len().saturating_sub(1) {
@@ -1617,20 +1998,35 @@ fn tight_axes(hv: &[DVec3], hull: &Hull, aabb_len: DVec3, crit: ObbCriterion) ->
         if n != DVec3::ZERO {
             let u0 = any_perp(n);
             let ax = [n, u0, n.cross(u0)];
-            let (s, a) = rotate_about(hv, &ax, 0, crit, &mut sc);
-            consider(s, a, &mut best, &mut best_axes);
+            let (s, a) = rotate_about(Shape::Points(hv), &ax, 0, crit, &mut sc);
+            consider(s, a, &mut best);
         }
-        return best_axes;
+        return best.1;
     }
-    // Seeds.
-    let mut seeds: Vec<[DVec3; 3]> = vec![[DVec3::X, DVec3::Y, DVec3::Z], pca_axes_of(hv)];
+    let topo = Topo::new(hv, &hull.faces);
+    let shape = match &topo {
+        Some(t) => Shape::Hull(t),
+        None => Shape::Points(hv),
+    };
+    // The best few candidates, for the final local refinement.
+    const TOP: usize = 3;
+    let mut top: Vec<(Score, [DVec3; 3])> = Vec::new();
+    let push_top = |top: &mut Vec<(Score, [DVec3; 3])>, s: Score, a: [DVec3; 3]| {
+        if top.len() < TOP || less(s, top[top.len() - 1].0) {
+            let pos = top.iter().position(|t| less(s, t.0)).unwrap_or(top.len());
+            top.insert(pos, (s, a));
+            top.truncate(TOP);
+        }
+    };
+    // Seeds: the AABB, PCA of the vertices and of the surface, DiTO-26 on the vertices; each
+    // as is and after a descent.
+    let mut seeds: Vec<[DVec3; 3]> = vec![ident, pca_axes_of(hv)];
     if let Some(a) = hull_surface_axes(hull) {
         seeds.push(a);
     }
     {
-        let dirs = Kdop::<13>::normals();
         let mut sel = Vec::with_capacity(26);
-        for d in dirs {
+        for d in Kdop::<13>::normals() {
             let d = d3(d);
             let (mut lo, mut hi) = ((f64::INFINITY, hv[0]), (f64::NEG_INFINITY, hv[0]));
             for &p in hv {
@@ -1645,38 +2041,19 @@ fn tight_axes(hv: &[DVec3], hull: &Hull, aabb_len: DVec3, crit: ObbCriterion) ->
             sel.push(lo.1);
             sel.push(hi.1);
         }
-        if let DitoAxes::Box(a) = dito_axes(&sel, lengths(hv, &seeds[0]), crit) {
+        if let DitoAxes::Box(a) = dito_axes(&sel, lengths(hv, &ident), crit) {
             seeds.push(a);
         }
     }
-    let mut top: Vec<(Score, [DVec3; 3])> = Vec::new();
-    const TOP: usize = 3;
-    let push_top = |top: &mut Vec<(Score, [DVec3; 3])>, s: Score, a: [DVec3; 3]| {
-        if top.len() < TOP || less(s, top[top.len() - 1].0) {
-            let pos = top.iter().position(|t| less(s, t.0)).unwrap_or(top.len());
-            top.insert(pos, (s, a));
-            top.truncate(TOP);
-        }
-    };
-    // Subsets of the hull's vertices: extreme along 24 and 160 spread directions.
-    let small = extreme_subset(hv, &sphere_dirs(16));
-    let medium = if hv.len() > 400 {
-        extreme_subset(hv, &sphere_dirs(160))
-    } else {
-        Vec::new()
-    };
-    // Each seed as is and after a descent on the medium subset, scored on the hull.
     for a in seeds {
         push_top(&mut top, score_axes(hv, &a, crit), a);
-        if !medium.is_empty() {
-            let (_, b) = descend(&medium, a, crit, &mut sc, 30);
-            push_top(&mut top, score_axes(hv, &b, crit), b);
-        }
+        let (s, b) = descend(shape, a, crit, &mut sc, 12);
+        push_top(&mut top, s, b);
     }
-    // Face normals, best first by a lower bound: the best rectangle about a normal over a
-    // subset of the hull's vertices scores no more than over all of them, so a normal whose
-    // subset score already fails to beat the best box found so far is skipped.
-    let mut normals: Vec<DVec3> = Vec::with_capacity(hull.faces.len());
+    // Face normals, best first by a lower bound: the best rectangle about a normal for a
+    // subset of the hull's vertices scores no more than for all of them, so once the subset
+    // score of the next normal fails to beat the best box so far, no later normal can.
+    let mut normals: Vec<(DVec3, u32)> = Vec::with_capacity(hull.faces.len());
     for f in &hull.faces {
         let (Some(&a), Some(&b), Some(&c)) = (
             hv.get(f[0] as usize),
@@ -1693,10 +2070,10 @@ fn tight_axes(hv: &[DVec3], hull: &Hull, aabb_len: DVec3, crit: ObbCriterion) ->
             } else {
                 n
             };
-            normals.push(n);
+            normals.push((n, f[0]));
         }
     }
-    let key = |n: &DVec3| {
+    let key = |&(n, _): &(DVec3, u32)| {
         (
             (n.x * 1e9).round() as i64,
             (n.y * 1e9).round() as i64,
@@ -1709,31 +2086,87 @@ fn tight_axes(hv: &[DVec3], hull: &Hull, aabb_len: DVec3, crit: ObbCriterion) ->
         let u0 = any_perp(n);
         [n, u0, n.cross(u0)]
     };
-    let mut lb: Vec<(Score, usize)> = normals
+    // The lower-bound subset: vertices extreme along 16 spread directions, with its own hull
+    // topology when it has one (silhouette walks instead of projections and sorts).
+    let (small, small_idx) = extreme_subset(hv, &sphere_dirs(16));
+    let small_topo = small_hull(&small).and_then(|f| Topo::new(&small, &f));
+    let small_shape = match &small_topo {
+        Some(t) => Shape::Hull(t),
+        None => Shape::Points(&small),
+    };
+    let mut lb: Vec<(Score, usize, [u32; 2])> = normals
         .iter()
         .enumerate()
-        .map(|(i, &n)| (rotate_about(&small, &frame(n), 0, crit, &mut sc).0, i))
+        .map(|(i, &(n, _))| {
+            let (l, hw, hu) = lower_bound(small_shape, &frame(n), crit, &mut sc);
+            let map = |j: usize| small_idx.get(j).copied().unwrap_or(0) as u32;
+            (l, i, [map(hw), map(hu)])
+        })
         .collect();
     lb.sort_unstable_by(|a, b| a.0 .0.total_cmp(&b.0 .0).then(a.0 .1.total_cmp(&b.0 .1)));
-    let mut bound = top.first().map(|t| t.0).unwrap_or(best);
-    for &(l, i) in &lb {
+    let mut bound = top.first().map(|t| t.0).unwrap_or(best.0);
+    for &(l, i, hints) in &lb {
         if !less(l, bound) {
             break;
         }
-        let ax = frame(normals[i]);
-        if !medium.is_empty() && !less(rotate_about(&medium, &ax, 0, crit, &mut sc).0, bound) {
+        // Start the support ascents near the answers: the subset's extremes, and the face
+        // itself for the lower end.
+        sc.hint = hints[0] as usize;
+        sc.hint_u = hints[1] as usize;
+        sc.hint2 = normals[i].1 as usize;
+        let Some((s, a)) = rotate_about_below(shape, &frame(normals[i].0), 0, crit, &mut sc, bound)
+        else {
             continue;
-        }
-        let (s, a) = rotate_about(hv, &ax, 0, crit, &mut sc);
+        };
         push_top(&mut top, s, a);
         if less(s, bound) {
             bound = s;
         }
     }
     for (s, a) in top {
-        let r = refine(hv, a, crit, &mut sc, 2, 120);
-        consider(s, a, &mut best, &mut best_axes);
-        consider(r.0, r.1, &mut best, &mut best_axes);
+        consider(s, a, &mut best);
+        let r = refine(shape, a, crit, &mut sc, 2, 80);
+        // Scores from silhouettes are exact up to rounding; re-score on the vertices.
+        consider(score_axes(hv, &r.1, crit), r.1, &mut best);
     }
-    best_axes
+    best.1
+}
+
+/// A lower bound on the best box about `axes[0]` for any superset of the shape's vertices:
+/// the best rectangle of its own projection, with its own extent along the axis. Silhouette
+/// scores are recomputed from the vertices' extents (support ascent) so rounding in the walk
+/// cannot raise the bound above the exact one by more than `f64` rounding.
+///
+/// Also returns the indices (into the shape's vertices) of the vertex extreme along the axis
+/// and along `axes[1]`, as starting points for the exact evaluation's ascents.
+fn lower_bound(
+    sh: Shape,
+    axes: &[DVec3; 3],
+    crit: ObbCriterion,
+    sc: &mut Scratch,
+) -> (Score, usize, usize) {
+    let pts = sh.pts();
+    let w = axes[0];
+    let (mut lo, mut hi, mut iw, mut iu, mut hu) =
+        (f64::INFINITY, f64::NEG_INFINITY, 0, 0, f64::NEG_INFINITY);
+    for (i, p) in pts.iter().enumerate() {
+        let s = p.dot(w);
+        lo = lo.min(s);
+        if s > hi {
+            hi = s;
+            iw = i;
+        }
+        let t = p.dot(axes[1]);
+        if t > hu {
+            hu = t;
+            iu = i;
+        }
+    }
+    let s = match sh {
+        Shape::Hull(t) if t.silhouette(w, axes[1], axes[2], sc) => {
+            calipers(&sc.hull, hi - lo, crit).0
+        }
+        _ => rotate_about(Shape::Points(pts), axes, 0, crit, sc).0,
+    };
+    (s, iw, iu)
 }
