@@ -5,7 +5,8 @@
 //!
 //! Rows: `TABLE bound_obb <method> <mesh> <n> ns/vertex area mean max vol mean max`, then one
 //! `all` row per method over every mesh and orientation (ns/vertex: total time over total
-//! vertices). Until `bound::hull::quickhull` lands, the hull methods run on a test-only hull
+//! vertices). `DETAIL` rows give the tight boxes' volume, area and time for each mesh as
+//! supplied, for side-by-side checks against other libraries. Until `bound::hull::quickhull` lands, the hull methods run on a test-only hull
 //! (computed once per mesh, outside the timing) and their rows say `hull excluded`.
 
 #[path = "../tests/support/obb_hull.rs"]
@@ -183,6 +184,9 @@ fn main() {
         }
         let base = obj_points::referenced_points(&path);
         let n = base.len();
+        // A flat mesh's boxes have volume zero as supplied and rounding-noise thickness when
+        // rotated: volume ratios mean nothing there.
+        let flat = base.iter().all(|p| p[2] == 0.0);
         let th = if real_hull {
             None
         } else {
@@ -210,6 +214,18 @@ fn main() {
                 acc[mi].verts += n as f64;
                 boxes.push(b);
             }
+            if std::ptr::eq(r, &rots[0]) {
+                for (mi, m) in METHODS.iter().enumerate() {
+                    if m.starts_with("tight") {
+                        println!(
+                            "DETAIL bound_obb {m:<10} {name:<14} as supplied: volume {:.9e} area {:.9e} time {:.3} ms",
+                            volume(&boxes[mi]),
+                            area(&boxes[mi]),
+                            acc[mi].secs * 1e3
+                        );
+                    }
+                }
+            }
             let amin = boxes.iter().map(area).fold(f64::INFINITY, f64::min);
             let vmin = boxes.iter().map(volume).fold(f64::INFINITY, f64::min);
             for (mi, b) in boxes.iter().enumerate() {
@@ -225,19 +241,26 @@ fn main() {
             let a = &acc[mi];
             let (am, ax) = mean_max(&a.area);
             let (vm, vx) = mean_max(&a.vol);
+            let vol = if flat {
+                "vol n/a (flat)".to_string()
+            } else {
+                format!("vol {vm:.4} {vx:.4}")
+            };
             let note = if th.is_some() && matches!(*m, "tight" | "tight_area" | "pca_hull") {
                 "  hull excluded"
             } else {
                 ""
             };
             println!(
-                "TABLE bound_obb {m:<10} {name:<14} n={n:<7} {:>9.2} ns/vertex  area {am:.4} {ax:.4}  vol {vm:.4} {vx:.4}{note}",
+                "TABLE bound_obb {m:<10} {name:<14} n={n:<7} {:>9.2} ns/vertex  area {am:.4} {ax:.4}  {vol}{note}",
                 a.secs * 1e9 / a.verts
             );
             let t = &mut total[mi];
             t.ns.extend(&a.ns);
             t.area.extend(&a.area);
-            t.vol.extend(&a.vol);
+            if !flat {
+                t.vol.extend(&a.vol);
+            }
             t.secs += a.secs;
             t.verts += a.verts;
         }
@@ -248,7 +271,7 @@ fn main() {
         let (vm, vx) = mean_max(&a.vol);
         let (nm, nx) = mean_max(&a.ns);
         println!(
-            "TABLE bound_obb {m:<10} {:<14} {:>9.2} ns/vertex (per-mesh mean {nm:.2}, max {nx:.2})  area {am:.4} {ax:.4}  vol {vm:.4} {vx:.4}",
+            "TABLE bound_obb {m:<10} {:<14} {:>9.2} ns/vertex (per-mesh mean {nm:.2}, max {nx:.2})  area {am:.4} {ax:.4}  vol {vm:.4} {vx:.4} (non-flat)",
             "all",
             a.secs * 1e9 / a.verts
         );

@@ -582,6 +582,7 @@ macro_rules! twin {
                         }
                     }
                 }
+                println!("shared meshes checked: {count}");
             }
         }
     };
