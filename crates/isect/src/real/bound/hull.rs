@@ -1,8 +1,28 @@
-//! Convex hulls by Quickhull (RTR4 §22.3.3).
+//! Convex hulls by Quickhull (RTR4 §22.3.3), exactly convex.
+//!
+//! [`quickhull`] builds the convex hull of a point set by the Quickhull algorithm of Barber,
+//! Dobkin and Huhdanpaa: start from a tetrahedron, keep for every face the points strictly
+//! outside it (its *conflict list*), and repeatedly add the farthest point of some face, which
+//! replaces the faces it sees by a cone of new faces over their horizon.
+//!
+//! **Every decision is exact.** Each "is this point outside this face?" is the sign of the
+//! orientation determinant of four input points, computed with a floating-point filter (a
+//! static error bound per face) and, when the filter cannot decide, Shewchuk's adaptive exact
+//! arithmetic (or rationals for `f64` inputs whose magnitudes span more than about 1e90). So
+//! the hull is exactly convex for the stored coordinates: every input point lies on or behind
+//! every face, and only *strictly* extreme points become vertices (a point inside a face or
+//! on an edge of the hull, or a duplicate, is not a vertex). Flat, collinear and single-point
+//! inputs give hulls of dimension 2, 1 and 0.
+//!
+//! The face planes ([`Hull::planes`]) are floating-point; they are rounded *outward* with a
+//! proven bound, so every input point satisfies `normal · p + d ≤ 0` exactly for every plane
+//! of a solid hull.
 
-use super::super::geom::Plane;
-use super::super::Vec3;
+use super::super::geom::{ConvexPolyhedron, Plane};
+use super::super::{Real, Vec3};
+use super::measure::Measure;
 use super::BoundError;
+use crate::exact::{rational, sign_rational, Rational};
 
 /// The convex hull of a point set.
 #[derive(Clone, Debug, PartialEq)]
@@ -23,8 +43,1179 @@ pub struct Hull {
     pub planes: Vec<Plane>,
 }
 
-/// The convex hull of `points` by Quickhull.
+/// The convex hull of `points` by Quickhull (RTR4 §22.3.3).
+///
+/// - `dim == 3`: `vertices` are the strictly extreme points (in input order), `faces` a closed
+///   triangulated surface, counter-clockwise seen from outside, each edge shared by exactly
+///   two faces (coplanar facets are triangulated with their own vertices only), and `planes`
+///   one outward plane per face (faces of one flat facet share one plane).
+/// - `dim == 2` (all points exactly coplanar, not collinear): `vertices` the convex polygon in
+///   counter-clockwise order seen from the side `planes[0].normal` points to, `faces` a fan
+///   `(0, i, i + 1)`, `planes[0]` the supporting plane.
+/// - `dim == 1` (collinear): the two end points, lexicographically smallest first; `dim == 0`
+///   (all equal): the one point. No faces or planes.
+///
+/// Duplicated points give one vertex, whose `input_index` is the smallest among them.
+///
+/// **Exact decision**: the vertex set, the faces and the dimension are those of the exact
+/// convex hull of the stored coordinates (orientation signs by a floating-point filter with a
+/// static error bound, then adaptive exact arithmetic; rationals for `f64` inputs whose
+/// nonzero magnitudes span more than about 2^300). **Planes are approximate but
+/// conservative** for `dim == 3`: the normal is the face normal rounded (within about
+/// `8·ε + ε_Real` radians for a well-shaped face), and `d` is rounded outward by that error
+/// times the diameter of the input's bounding box, so `normal · p + d ≤ 0` holds exactly for
+/// every input point and every plane. For `dim == 2` the plane passes through the first vertex
+/// up to rounding (points may be an ulp off it on either side).
+///
+/// Errors: [`BoundError::Empty`] for no points, [`BoundError::NonFinite`] for the first point
+/// with a NaN or infinite coordinate, [`BoundError::TooMany`] above `u32::MAX` points, and
+/// [`BoundError::Overflow`] when a padded plane offset is not finite (coordinates within a few
+/// ulps of the largest finite value).
+///
+/// Cost: expected `O(n log h)` orientation tests for `n` points and `h` hull vertices.
 pub fn quickhull(points: &[Vec3]) -> Result<Hull, BoundError> {
-    let _ = points;
-    unimplemented!("SKELETON")
+    if points.is_empty() {
+        return Err(BoundError::Empty);
+    }
+    if u32::try_from(points.len()).is_err() || points.len() == u32::MAX as usize {
+        return Err(BoundError::TooMany { got: points.len() });
+    }
+    let ctx = Ctx::new(points)?;
+    let n = ctx.p.len();
+
+    // Lexicographic extremes (ties: the smallest index).
+    let (mut i0, mut i1) = (0usize, 0usize);
+    for i in 1..n {
+        if lex_less(&ctx.p[i], &ctx.p[i0]) {
+            i0 = i;
+        }
+        if lex_less(&ctx.p[i1], &ctx.p[i]) {
+            i1 = i;
+        }
+    }
+    if ctx.p[i0] == ctx.p[i1] {
+        return Ok(Hull {
+            dim: 0,
+            vertices: vec![points[i0]],
+            input_index: vec![i0 as u32],
+            faces: Vec::new(),
+            planes: Vec::new(),
+        });
+    }
+
+    // The point farthest from the line i0 i1 (by float distance), checked exactly.
+    let d01 = sub(ctx.p[i1], ctx.p[i0]);
+    let mut i2 = usize::MAX;
+    let mut best = -1.0;
+    for (i, q) in ctx.p.iter().enumerate() {
+        let c = cross(sub(*q, ctx.p[i0]), d01);
+        let m = dot(c, c);
+        if m > best {
+            best = m;
+            i2 = i;
+        }
+    }
+    if i2 == usize::MAX || ctx.collinear(i0, i1, i2) {
+        i2 = match (0..n).find(|&i| !ctx.collinear(i0, i1, i)) {
+            Some(i) => i,
+            None => {
+                return Ok(Hull {
+                    dim: 1,
+                    vertices: vec![points[i0], points[i1]],
+                    input_index: vec![i0 as u32, i1 as u32],
+                    faces: Vec::new(),
+                    planes: Vec::new(),
+                })
+            }
+        };
+    }
+
+    // The point farthest from the plane i0 i1 i2, checked exactly.
+    let base = ctx.plane_of(i0 as u32, i1 as u32, i2 as u32);
+    let bv = [i0 as u32, i1 as u32, i2 as u32];
+    let mut i3 = usize::MAX;
+    let mut best = -1.0;
+    for (i, q) in ctx.p.iter().enumerate() {
+        let s = base.eval(q).abs();
+        if s > best {
+            best = s;
+            i3 = i;
+        }
+    }
+    if i3 == usize::MAX || ctx.side(&base, &bv, i3 as u32).0 == 0 {
+        i3 = match (0..n).find(|&i| ctx.side(&base, &bv, i as u32).0 != 0) {
+            Some(i) => i,
+            None => return flat_hull(&ctx, points, [i0, i1, i2]),
+        };
+    }
+    solid_hull(&ctx, points, [i0, i1, i2, i3])
+}
+
+impl Hull {
+    /// The solid hull as a [`ConvexPolyhedron`] (RTR4 §22.3.3 with §22.2's representation):
+    /// one plane per flat facet (coplanar faces merged, decided exactly from the vertices), the
+    /// hull's vertices, and its edges (those between faces of different facets; the diagonals
+    /// inside a flat facet are left out). `None` unless `dim == 3` and the faces form a closed
+    /// surface over `vertices` with one plane per face.
+    ///
+    /// The planes are [`Hull::planes`]' (conservative: every input point is exactly on or
+    /// behind each); the coplanarity decision is exact.
+    pub fn to_polyhedron(&self) -> Option<ConvexPolyhedron> {
+        if self.dim != 3 || self.planes.len() != self.faces.len() || self.faces.is_empty() {
+            return None;
+        }
+        let pts: Vec<Vec3> = self.vertices.clone();
+        let ctx = Ctx::new(&pts).ok()?;
+        let adj = edge_pairs(&self.faces, self.vertices.len())?;
+        let mut uf = UnionFind::new(self.faces.len());
+        let mut flat_edge = vec![false; adj.len()];
+        for (k, e) in adj.iter().enumerate() {
+            let f = self.faces.get(e.f as usize)?;
+            let opp = self.faces.get(e.g as usize)?.get(e.g_opp as usize)?;
+            let o = ctx.orient(f[0] as usize, f[1] as usize, f[2] as usize, *opp as usize);
+            if o == 0 {
+                uf.union(e.f as usize, e.g as usize);
+                flat_edge[k] = true;
+            }
+        }
+        let mut planes = Vec::new();
+        let mut seen = vec![false; self.faces.len()];
+        for f in 0..self.faces.len() {
+            let r = uf.find(f);
+            if !seen[r] {
+                seen[r] = true;
+                planes.push(*self.planes.get(f)?);
+            }
+        }
+        let edges = adj
+            .iter()
+            .zip(&flat_edge)
+            .filter(|(_, flat)| !**flat)
+            .map(|(e, _)| [e.u, e.v])
+            .collect();
+        Some(ConvexPolyhedron {
+            planes,
+            vertices: self.vertices.clone(),
+            edges,
+        })
+    }
+}
+
+/// Volume, surface area and mean width of the hull (RTR4 §22.4), computed in `f64` from the
+/// vertices and faces and rounded once to `Real` (approximate: relative error a few ulps of
+/// `f64` times the conditioning; `f32` results overflow to infinity or underflow to zero when
+/// the true value is out of range).
+///
+/// - `dim == 3`: the enclosed volume, the surface area, and the mean width
+///   `(1/4π) Σ_edges length × exterior dihedral angle` (diagonals inside flat facets have
+///   angle zero).
+/// - `dim == 2`: volume zero, area twice the polygon's (both sides), mean width a quarter of
+///   the perimeter.
+/// - `dim == 1`: volume and area zero, mean width half the length. `dim == 0`: all zero.
+impl Measure for Hull {
+    fn volume(&self) -> Real {
+        if self.dim != 3 {
+            return 0.0;
+        }
+        let v = self.v64();
+        let Some(o) = v.first().copied() else {
+            return 0.0;
+        };
+        let mut vol = 0.0f64;
+        for f in &self.faces {
+            let (Some(a), Some(b), Some(c)) = (
+                v.get(f[0] as usize),
+                v.get(f[1] as usize),
+                v.get(f[2] as usize),
+            ) else {
+                continue;
+            };
+            vol += dot(sub(*a, o), cross(sub(*b, o), sub(*c, o)));
+        }
+        (vol / 6.0) as Real
+    }
+
+    fn area(&self) -> Real {
+        let v = self.v64();
+        let mut area = 0.0f64;
+        for f in &self.faces {
+            let (Some(a), Some(b), Some(c)) = (
+                v.get(f[0] as usize),
+                v.get(f[1] as usize),
+                v.get(f[2] as usize),
+            ) else {
+                continue;
+            };
+            area += norm(cross(sub(*b, *a), sub(*c, *a))) * 0.5;
+        }
+        match self.dim {
+            3 => area as Real,
+            2 => (2.0 * area) as Real,
+            _ => 0.0,
+        }
+    }
+
+    fn mean_width(&self) -> Real {
+        let v = self.v64();
+        match self.dim {
+            0 => 0.0,
+            1 => match (v.first(), v.get(1)) {
+                (Some(a), Some(b)) => (0.5 * norm(sub(*b, *a))) as Real,
+                _ => 0.0,
+            },
+            2 => {
+                let m = v.len();
+                let per: f64 = (0..m).map(|i| norm(sub(v[(i + 1) % m], v[i]))).sum();
+                (0.25 * per) as Real
+            }
+            _ => {
+                let Some(adj) = edge_pairs(&self.faces, v.len()) else {
+                    return Real::NAN;
+                };
+                let normal = |f: u32| -> [f64; 3] {
+                    let t = self.faces[f as usize];
+                    let (a, b, c) = (v[t[0] as usize], v[t[1] as usize], v[t[2] as usize]);
+                    unit_cross(sub(b, a), sub(c, a))
+                };
+                let mut sum = 0.0f64;
+                for e in &adj {
+                    let (n1, n2) = (normal(e.f), normal(e.g));
+                    let angle = norm(cross(n1, n2)).atan2(dot(n1, n2));
+                    sum += norm(sub(v[e.v as usize], v[e.u as usize])) * angle;
+                }
+                (sum / (4.0 * std::f64::consts::PI)) as Real
+            }
+        }
+    }
+}
+
+impl Hull {
+    fn v64(&self) -> Vec<[f64; 3]> {
+        self.vertices
+            .iter()
+            .map(|v| super::super::to_f64x3(*v))
+            .collect()
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Small vector helpers on [f64; 3].
+
+#[inline(always)]
+fn sub(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
+}
+
+#[inline(always)]
+fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
+    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+}
+
+#[inline(always)]
+fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+    [
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ]
+}
+
+/// `|a_j b_k| + |a_k b_j|` per component: the magnitudes the cross product's terms carry.
+#[inline(always)]
+fn abs_cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+    [
+        (a[1] * b[2]).abs() + (a[2] * b[1]).abs(),
+        (a[2] * b[0]).abs() + (a[0] * b[2]).abs(),
+        (a[0] * b[1]).abs() + (a[1] * b[0]).abs(),
+    ]
+}
+
+/// Euclidean norm without overflow or underflow of the squares.
+fn norm(a: [f64; 3]) -> f64 {
+    let m = a[0].abs().max(a[1].abs()).max(a[2].abs());
+    if !(m > 0.0) || !m.is_finite() {
+        return m;
+    }
+    let s = [a[0] / m, a[1] / m, a[2] / m];
+    m * dot(s, s).sqrt()
+}
+
+/// The unit vector along `a × b`, computed on rescaled inputs (no overflow); zero when the
+/// cross product vanishes.
+fn unit_cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+    let scale = |v: [f64; 3]| {
+        let m = v[0].abs().max(v[1].abs()).max(v[2].abs());
+        if m > 0.0 && m.is_finite() {
+            [v[0] / m, v[1] / m, v[2] / m]
+        } else {
+            v
+        }
+    };
+    let c = cross(scale(a), scale(b));
+    let l = norm(c);
+    if l > 0.0 {
+        [c[0] / l, c[1] / l, c[2] / l]
+    } else {
+        [0.0; 3]
+    }
+}
+
+#[inline(always)]
+fn lex_less(a: &[f64; 3], b: &[f64; 3]) -> bool {
+    if a[0] != b[0] {
+        return a[0] < b[0];
+    }
+    if a[1] != b[1] {
+        return a[1] < b[1];
+    }
+    a[2] < b[2]
+}
+
+/// Half of `f64::EPSILON`: the unit roundoff of `f64`.
+const U: f64 = f64::EPSILON * 0.5;
+/// The unit roundoff of `Real`.
+const U_REAL: f64 = Real::EPSILON as f64 * 0.5;
+/// "No index".
+const NONE: u32 = u32::MAX;
+
+/// `2^k` for `k` in `[-1022, 1023]`.
+fn pow2(k: i32) -> f64 {
+    f64::from_bits(((k + 1023) as u64) << 52)
+}
+
+/// Binary exponent of a finite positive float (floor of log2, within one for subnormals).
+fn exponent(x: f64) -> i32 {
+    let e = ((x.to_bits() >> 52) & 0x7ff) as i32;
+    if e == 0 {
+        -1074 + (64 - (x.to_bits() & ((1 << 52) - 1)).leading_zeros() as i32)
+    } else {
+        e - 1023
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Exact predicates on the input, scaled by a power of two.
+
+/// The input in `f64`, scaled by an exact power of two so that every nonzero magnitude lies in
+/// `[1e-45, 1e45]` where possible (orientation signs do not change under positive scaling).
+/// There, the floating-point filter's error bound holds (no overflow, no underflow) and the
+/// adaptive predicates are exact; otherwise `robust == false` and every sign is computed in
+/// rationals.
+struct Ctx {
+    p: Vec<[f64; 3]>,
+    robust: bool,
+    /// Per-axis extent of the scaled points, rounded up.
+    ext: [f64; 3],
+    /// Diagonal of the scaled points' bounding box, rounded up.
+    diam: f64,
+    /// Multiplies scaled lengths back to input units (an exact power of two).
+    unscale: f64,
+}
+
+impl Ctx {
+    fn new(points: &[Vec3]) -> Result<Self, BoundError> {
+        let mut p = Vec::with_capacity(points.len());
+        let mut max_abs = 0.0f64;
+        let mut min_nz = f64::INFINITY;
+        for (index, v) in points.iter().enumerate() {
+            let q = super::super::to_f64x3(*v);
+            if !(q[0].is_finite() && q[1].is_finite() && q[2].is_finite()) {
+                return Err(BoundError::NonFinite { index });
+            }
+            for c in q {
+                let a = c.abs();
+                max_abs = max_abs.max(a);
+                if a > 0.0 && a < min_nz {
+                    min_nz = a;
+                }
+            }
+            p.push(q);
+        }
+        let (mut robust, mut scale) = (true, 1.0);
+        if max_abs > 0.0 {
+            let k = -(exponent(max_abs) + exponent(min_nz)).div_euclid(2);
+            if (-1022..=1023).contains(&k) {
+                scale = pow2(k);
+            }
+            robust = max_abs * scale <= 1e45 && min_nz * scale >= 1e-45;
+            if !robust {
+                scale = 1.0;
+            }
+        }
+        if scale != 1.0 {
+            for q in &mut p {
+                *q = [q[0] * scale, q[1] * scale, q[2] * scale];
+            }
+        }
+        let (mut lo, mut hi) = ([f64::INFINITY; 3], [f64::NEG_INFINITY; 3]);
+        for q in &p {
+            for k in 0..3 {
+                lo[k] = lo[k].min(q[k]);
+                hi[k] = hi[k].max(q[k]);
+            }
+        }
+        let up = 1.0 + 4.0 * U;
+        let ext = [
+            (hi[0] - lo[0]) * up,
+            (hi[1] - lo[1]) * up,
+            (hi[2] - lo[2]) * up,
+        ];
+        let diam = norm(ext) * up;
+        Ok(Self {
+            p,
+            robust,
+            ext,
+            diam,
+            unscale: 1.0 / scale,
+        })
+    }
+
+    /// Exact sign of `(d − a) · ((b − a) × (c − a))`: `1` when `d` is strictly outside (above)
+    /// the counter-clockwise triangle `a b c`, `-1` inside, `0` coplanar.
+    fn orient(&self, a: usize, b: usize, c: usize, d: usize) -> i8 {
+        let (a, b, c, d) = (self.p[a], self.p[b], self.p[c], self.p[d]);
+        if self.robust {
+            -crate::exact::orient3d(a, b, c, d)
+        } else {
+            let q = |v: [f64; 3]| v.map(|x| rational(x).unwrap_or_default());
+            let (a, b, c, d) = (q(a), q(b), q(c), q(d));
+            let e1 = [&b[0] - &a[0], &b[1] - &a[1], &b[2] - &a[2]];
+            let e2 = [&c[0] - &a[0], &c[1] - &a[1], &c[2] - &a[2]];
+            let w = [&d[0] - &a[0], &d[1] - &a[1], &d[2] - &a[2]];
+            let n = [
+                &e1[1] * &e2[2] - &e1[2] * &e2[1],
+                &e1[2] * &e2[0] - &e1[0] * &e2[2],
+                &e1[0] * &e2[1] - &e1[1] * &e2[0],
+            ];
+            let s: Rational = &w[0] * &n[0] + &w[1] * &n[1] + &w[2] * &n[2];
+            sign_rational(&s)
+        }
+    }
+
+    /// Exact sign of the `k`-component of `(b − a) × (c − a)`: the orientation of the three
+    /// points projected along axis `k` (onto the axes `k + 1`, `k + 2`, cyclically).
+    fn orient2(&self, a: usize, b: usize, c: usize, k: usize) -> i8 {
+        let (i, j) = ((k + 1) % 3, (k + 2) % 3);
+        let (a, b, c) = (self.p[a], self.p[b], self.p[c]);
+        if self.robust {
+            crate::exact::orient2d([a[i], a[j]], [b[i], b[j]], [c[i], c[j]])
+        } else {
+            let q = |x: f64| rational(x).unwrap_or_default();
+            let s = (q(b[i]) - q(a[i])) * (q(c[j]) - q(a[j]))
+                - (q(b[j]) - q(a[j])) * (q(c[i]) - q(a[i]));
+            sign_rational(&s)
+        }
+    }
+
+    /// Exactly collinear (or coincident) points.
+    fn collinear(&self, a: usize, b: usize, c: usize) -> bool {
+        (0..3).all(|k| self.orient2(a, b, c, k) == 0)
+    }
+
+    /// The filter record of the triangle `a b c`.
+    #[inline]
+    fn plane_of(&self, a: u32, b: u32, c: u32) -> FacePlane {
+        let pa = self.p[a as usize];
+        let e1 = sub(self.p[b as usize], pa);
+        let e2 = sub(self.p[c as usize], pa);
+        let n = cross(e1, e2);
+        let bound = if self.robust {
+            // Each of the six terms w_i e1_j e2_k of the determinant is computed with at most
+            // eight roundings (three differences, two products, one subtraction, two sums),
+            // so |s − S| ≤ γ₈ Σ|w_i| A_i with A_i = |e1_j e2_k| + |e1_k e2_j|, and |w_i| is at
+            // most the extent on axis i. 10u covers γ₈ and the rounding of this bound; no
+            // underflow or overflow occurs in the scaled range.
+            let m = abs_cross(e1, e2);
+            10.0 * U * (self.ext[0] * m[0] + self.ext[1] * m[1] + self.ext[2] * m[2])
+        } else {
+            f64::INFINITY
+        };
+        FacePlane { a: pa, n, bound }
+    }
+
+    /// Exact side of point `p` against the face with record `pl` and vertices `v`, and the
+    /// float value of the (unnormalized) signed distance.
+    #[inline(always)]
+    fn side(&self, pl: &FacePlane, v: &[u32; 3], p: u32) -> (i8, f64) {
+        let s = pl.eval(&self.p[p as usize]);
+        if s > pl.bound {
+            (1, s)
+        } else if s < -pl.bound {
+            (-1, s)
+        } else {
+            (
+                self.orient(v[0] as usize, v[1] as usize, v[2] as usize, p as usize),
+                s,
+            )
+        }
+    }
+
+    /// The outward plane of the exact face through the scaled points `a b c` (counter-
+    /// clockwise from outside) in input units, rounded to `Real`, its offset pushed outward so
+    /// that every input point lies exactly on or behind it. `None` when the offset overflows.
+    fn padded_plane(&self, a: u32, b: u32, c: u32) -> Option<Plane> {
+        let pa = self.p[a as usize];
+        let e1 = sub(self.p[b as usize], pa);
+        let e2 = sub(self.p[c as usize], pa);
+        let cr = cross(e1, e2);
+        // |cr − C| ≤ 4.01u |A| for the exact cross product C of the exact differences;
+        // 8u leaves room for the rounding of this bound.
+        let err = 8.0 * U * norm(abs_cross(e1, e2));
+        let len = norm(cr);
+        // Angle-like error of the computed direction against the exact unit normal N:
+        // |x/|x| − X/|X|| ≤ 2|x − X| / |X| and |X| ≥ |x| − |x − X|.
+        let (eta_dir, n64) = if self.robust && len > 2.0 * err && len.is_finite() {
+            (
+                2.0 * err / (len - err) * (1.0 + 8.0 * U),
+                [cr[0] / len, cr[1] / len, cr[2] / len],
+            )
+        } else {
+            // A thin face (or the rational mode, where the float cross product may overflow
+            // or underflow): the exact cross product, scaled to at most one and rounded
+            // (within 2 ulps per component), so the direction is within 16u of N.
+            match self.exact_normal(a, b, c) {
+                Some(m) => (16.0 * U, m),
+                // Unreachable for a non-degenerate face; any unit vector is within 2 of N.
+                None => (2.0, unit_cross(e1, e2)),
+            }
+        };
+        let n = Vec3::new(n64[0] as Real, n64[1] as Real, n64[2] as Real);
+        let nr = super::super::to_f64x3(n);
+        // Normalization (~3.5u), then rounding to Real (u_Real per component).
+        let eta = eta_dir + 6.0 * U + 1.01 * U_REAL;
+        // For every point v: N·(v − a) ≤ 0 exactly, so n·v ≤ n·a + |n − N| |v − a|.
+        let t = dot(nr, pa);
+        let t_err = 4.0
+            * U
+            * (nr[0].abs() * pa[0].abs() + nr[1].abs() * pa[1].abs() + nr[2].abs() * pa[2].abs());
+        let m = t + (t_err + eta * self.diam) * (1.0 + 4.0 * U);
+        let m = m + 2.0 * U * m.abs() + f64::from_bits(1);
+        // Back to input units (exact but for underflow, which the step down covers).
+        let d = (-m * self.unscale).next_down();
+        let mut dr = d as Real;
+        if (dr as f64) > d {
+            dr = dr.next_down();
+        }
+        if !dr.is_finite() || !n.is_finite() {
+            return None;
+        }
+        Some(Plane { normal: n, d: dr })
+    }
+}
+
+impl Ctx {
+    /// The unit normal of the triangle `a b c` from its exact cross product (rationals).
+    fn exact_normal(&self, a: u32, b: u32, c: u32) -> Option<[f64; 3]> {
+        use num_traits::{Signed, ToPrimitive, Zero};
+        let q = |v: [f64; 3]| v.map(|x| rational(x).unwrap_or_default());
+        let (a, b, c) = (
+            q(self.p[a as usize]),
+            q(self.p[b as usize]),
+            q(self.p[c as usize]),
+        );
+        let e1 = [&b[0] - &a[0], &b[1] - &a[1], &b[2] - &a[2]];
+        let e2 = [&c[0] - &a[0], &c[1] - &a[1], &c[2] - &a[2]];
+        let n = [
+            &e1[1] * &e2[2] - &e1[2] * &e2[1],
+            &e1[2] * &e2[0] - &e1[0] * &e2[2],
+            &e1[0] * &e2[1] - &e1[1] * &e2[0],
+        ];
+        let m = n.iter().map(|x| x.abs()).max()?;
+        if m.is_zero() {
+            return None;
+        }
+        let s = n.map(|x| (x / &m).to_f64().unwrap_or(0.0));
+        let l = norm(s);
+        if !(l > 0.0) || !l.is_finite() {
+            return None;
+        }
+        Some([s[0] / l, s[1] / l, s[2] / l])
+    }
+}
+
+/// A face's filter record: `s = (p − a) · n` with `n = (b − a) × (c − a)` in floats; the sign
+/// of `s` is the exact side when `|s| > bound`.
+#[derive(Clone, Copy, Debug)]
+struct FacePlane {
+    a: [f64; 3],
+    n: [f64; 3],
+    bound: f64,
+}
+
+impl FacePlane {
+    #[inline(always)]
+    fn eval(&self, q: &[f64; 3]) -> f64 {
+        (q[0] - self.a[0]) * self.n[0]
+            + (q[1] - self.a[1]) * self.n[1]
+            + (q[2] - self.a[2]) * self.n[2]
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Flat input: a convex polygon by the monotone chain, exact in a projection.
+
+fn flat_hull(ctx: &Ctx, points: &[Vec3], tri: [usize; 3]) -> Result<Hull, BoundError> {
+    let [i0, i1, i2] = tri;
+    // Project along the axis of the normal's largest component whose exact orientation is
+    // nonzero (the projection is then one-to-one on the plane).
+    let c = cross(sub(ctx.p[i1], ctx.p[i0]), sub(ctx.p[i2], ctx.p[i0]));
+    let mut axes = [0usize, 1, 2];
+    axes.sort_by(|&x, &y| c[y].abs().total_cmp(&c[x].abs()));
+    let k = axes
+        .into_iter()
+        .find(|&k| ctx.orient2(i0, i1, i2, k) != 0)
+        .unwrap_or(2);
+    let (i, j) = ((k + 1) % 3, (k + 2) % 3);
+    let mut order: Vec<u32> = (0..ctx.p.len() as u32).collect();
+    order.sort_unstable_by(|&x, &y| {
+        let (a, b) = (ctx.p[x as usize], ctx.p[y as usize]);
+        a[i].partial_cmp(&b[i])
+            .unwrap_or(std::cmp::Ordering::Equal)
+            .then(a[j].partial_cmp(&b[j]).unwrap_or(std::cmp::Ordering::Equal))
+            .then(x.cmp(&y))
+    });
+    // One point per position: the smallest index (first in the sorted run).
+    order.dedup_by(|x, y| {
+        let (a, b) = (ctx.p[*x as usize], ctx.p[*y as usize]);
+        a[i] == b[i] && a[j] == b[j]
+    });
+    // Andrew's monotone chain, strict left turns only (collinear points are dropped).
+    let mut hull: Vec<u32> = Vec::with_capacity(64);
+    let turn = |h: &Vec<u32>, p: u32| -> bool {
+        let m = h.len();
+        m >= 2 && ctx.orient2(h[m - 2] as usize, h[m - 1] as usize, p as usize, k) <= 0
+    };
+    for &p in &order {
+        while turn(&hull, p) {
+            hull.pop();
+        }
+        hull.push(p);
+    }
+    let lower = hull.len() + 1;
+    for &p in order.iter().rev().skip(1) {
+        while hull.len() >= lower && turn(&hull, p) {
+            hull.pop();
+        }
+        hull.push(p);
+    }
+    hull.pop(); // the first point again
+    let m = hull.len();
+    let vertices: Vec<Vec3> = hull.iter().map(|&v| points[v as usize]).collect();
+    let faces: Vec<[u32; 3]> = (1..m.saturating_sub(1) as u32)
+        .map(|t| [0, t, t + 1])
+        .collect();
+    // Supporting plane from the best-shaped fan triangle (counter-clockwise, so its normal
+    // points to the side the polygon is counter-clockwise from).
+    let v64: Vec<[f64; 3]> = vertices
+        .iter()
+        .map(|v| super::super::to_f64x3(*v))
+        .collect();
+    let mut nrm = [0.0; 3];
+    let mut best = -1.0;
+    for f in &faces {
+        let (a, b, c) = (v64[f[0] as usize], v64[f[1] as usize], v64[f[2] as usize]);
+        let n = unit_cross(sub(b, a), sub(c, a));
+        // Prefer the triangle with the largest area (relative, on rescaled data).
+        let w = norm(cross(sub(b, a), sub(c, a)));
+        if w > best || best < 0.0 {
+            best = w;
+            nrm = n;
+        }
+    }
+    let normal = Vec3::new(nrm[0] as Real, nrm[1] as Real, nrm[2] as Real);
+    let d = -(dot(super::super::to_f64x3(normal), v64[0]));
+    if !(d as Real).is_finite() {
+        return Err(BoundError::Overflow {
+            precision: precision_name(),
+        });
+    }
+    Ok(Hull {
+        dim: 2,
+        vertices,
+        input_index: hull,
+        faces,
+        planes: vec![Plane {
+            normal,
+            d: d as Real,
+        }],
+    })
+}
+
+fn precision_name() -> &'static str {
+    if Real::EPSILON as f64 > 1e-10 {
+        "f32"
+    } else {
+        "f64"
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Solid input: Quickhull with conflict lists.
+
+#[derive(Clone, Copy, Debug)]
+struct Face {
+    /// Vertices, counter-clockwise from outside.
+    v: [u32; 3],
+    /// `nb[i]`: the face across the edge `v[i] → v[i + 1]`.
+    nb: [u32; 3],
+    /// First point of the conflict list (`NONE` when empty).
+    head: u32,
+    /// The conflict point of largest float distance (ties: smallest index).
+    far: u32,
+    far_s: f64,
+    /// Visit mark of the visibility search, and its answer.
+    stamp: u32,
+    visible: bool,
+    alive: bool,
+}
+
+struct Quickhull<'c> {
+    ctx: &'c Ctx,
+    faces: Vec<Face>,
+    planes: Vec<FacePlane>,
+    free: Vec<u32>,
+    /// Conflict lists: the next point after each point.
+    next: Vec<u32>,
+    /// During a step: the new face whose horizon edge starts at each horizon vertex.
+    by_start: Vec<u32>,
+    /// Faces that may have a nonempty conflict list.
+    todo: Vec<u32>,
+    visible: Vec<u32>,
+    /// Horizon edges `(u, v, outer face, visible face)`.
+    horizon: Vec<[u32; 4]>,
+    new_faces: Vec<u32>,
+    stamp: u32,
+}
+
+impl<'c> Quickhull<'c> {
+    fn new(ctx: &'c Ctx) -> Self {
+        let n = ctx.p.len();
+        Self {
+            ctx,
+            faces: Vec::with_capacity(256),
+            planes: Vec::with_capacity(256),
+            free: Vec::new(),
+            next: vec![NONE; n],
+            by_start: vec![NONE; n],
+            todo: Vec::with_capacity(256),
+            visible: Vec::with_capacity(64),
+            horizon: Vec::with_capacity(64),
+            new_faces: Vec::with_capacity(64),
+            stamp: 0,
+        }
+    }
+
+    fn add_face(&mut self, v: [u32; 3]) -> Result<u32, BoundError> {
+        let face = Face {
+            v,
+            nb: [NONE; 3],
+            head: NONE,
+            far: NONE,
+            far_s: f64::NEG_INFINITY,
+            stamp: 0,
+            visible: false,
+            alive: true,
+        };
+        let pl = self.ctx.plane_of(v[0], v[1], v[2]);
+        if let Some(f) = self.free.pop() {
+            self.faces[f as usize] = face;
+            self.planes[f as usize] = pl;
+            Ok(f)
+        } else {
+            let f = self.faces.len();
+            if f >= NONE as usize - 1 {
+                return Err(BoundError::TooMany {
+                    got: self.ctx.p.len(),
+                });
+            }
+            self.faces.push(face);
+            self.planes.push(pl);
+            Ok(f as u32)
+        }
+    }
+
+    #[inline(always)]
+    fn push_conflict(&mut self, f: u32, p: u32, s: f64) {
+        let face = &mut self.faces[f as usize];
+        self.next[p as usize] = face.head;
+        face.head = p;
+        if face.far == NONE || s > face.far_s || (s == face.far_s && p < face.far) {
+            face.far = p;
+            face.far_s = s;
+        }
+    }
+
+    /// Assigns `p` to the first of `faces` it is strictly outside of; false when none.
+    #[inline(always)]
+    fn assign(&mut self, faces_from: usize, p: u32) -> bool {
+        for t in faces_from..self.new_faces.len() {
+            let f = self.new_faces[t];
+            let (sgn, s) = self
+                .ctx
+                .side(&self.planes[f as usize], &self.faces[f as usize].v, p);
+            if sgn > 0 {
+                self.push_conflict(f, p, s);
+                return true;
+            }
+        }
+        false
+    }
+
+    /// Links the faces in `new_faces` to each other by their shared edges (small sets only).
+    fn link_all(&mut self) {
+        let fs = self.new_faces.clone();
+        for &f in &fs {
+            for e in 0..3 {
+                let (u, v) = (
+                    self.faces[f as usize].v[e],
+                    self.faces[f as usize].v[(e + 1) % 3],
+                );
+                for &g in &fs {
+                    let gv = self.faces[g as usize].v;
+                    for k in 0..3 {
+                        if gv[k] == v && gv[(k + 1) % 3] == u {
+                            self.faces[f as usize].nb[e] = g;
+                        }
+                    }
+                }
+            }
+        }
+    }
+
+    /// Starts from the tetrahedron `t` (not coplanar).
+    fn init(&mut self, t: [usize; 4]) -> Result<(), BoundError> {
+        let [a, b, c, d] = t.map(|x| x as u32);
+        // Make `d` lie inside (below) the face `a b c`.
+        let (b, c) = if self
+            .ctx
+            .orient(a as usize, b as usize, c as usize, d as usize)
+            > 0
+        {
+            (c, b)
+        } else {
+            (b, c)
+        };
+        self.new_faces.clear();
+        for v in [[a, b, c], [b, a, d], [a, c, d], [c, b, d]] {
+            let f = self.add_face(v)?;
+            self.new_faces.push(f);
+        }
+        self.link_all();
+        let n = self.ctx.p.len() as u32;
+        for p in 0..n {
+            if p == a || p == b || p == c || p == d {
+                continue;
+            }
+            self.assign(0, p);
+        }
+        self.todo.extend_from_slice(&[0, 1, 2, 3]);
+        Ok(())
+    }
+
+    fn run(&mut self) -> Result<(), BoundError> {
+        while let Some(f0) = self.todo.pop() {
+            let face0 = self.faces[f0 as usize];
+            if !face0.alive || face0.head == NONE {
+                continue;
+            }
+            let eye = face0.far;
+            self.add_point(f0, eye)?;
+        }
+        Ok(())
+    }
+
+    fn add_point(&mut self, f0: u32, eye: u32) -> Result<(), BoundError> {
+        // The faces the eye sees (weakly: coplanar counts as visible, so that vertices made
+        // non-extreme by the eye disappear), by a search over adjacency from f0.
+        self.stamp = self.stamp.wrapping_add(1);
+        if self.stamp == 0 {
+            for f in &mut self.faces {
+                f.stamp = 0;
+            }
+            self.stamp = 1;
+        }
+        let stamp = self.stamp;
+        self.visible.clear();
+        self.horizon.clear();
+        {
+            let f = &mut self.faces[f0 as usize];
+            f.stamp = stamp;
+            f.visible = true;
+        }
+        self.visible.push(f0);
+        let mut i = 0;
+        while i < self.visible.len() {
+            let g = self.visible[i];
+            i += 1;
+            let gf = self.faces[g as usize];
+            for k in 0..3 {
+                let h = gf.nb[k];
+                let hf = &self.faces[h as usize];
+                let vis = if hf.stamp == stamp {
+                    hf.visible
+                } else {
+                    let vis = self.ctx.side(&self.planes[h as usize], &hf.v, eye).0 >= 0;
+                    let hf = &mut self.faces[h as usize];
+                    hf.stamp = stamp;
+                    hf.visible = vis;
+                    if vis {
+                        self.visible.push(h);
+                    }
+                    vis
+                };
+                if !vis {
+                    self.horizon.push([gf.v[k], gf.v[(k + 1) % 3], h, g]);
+                }
+            }
+        }
+        // The cone of new faces over the horizon.
+        self.new_faces.clear();
+        for t in 0..self.horizon.len() {
+            let [u, v, h, g] = self.horizon[t];
+            let nf = self.add_face([u, v, eye])?;
+            self.faces[nf as usize].nb[0] = h;
+            let hf = &mut self.faces[h as usize];
+            for j in 0..3 {
+                if hf.nb[j] == g && hf.v[j] == v {
+                    hf.nb[j] = nf;
+                }
+            }
+            self.by_start[u as usize] = nf;
+            self.new_faces.push(nf);
+        }
+        for t in 0..self.new_faces.len() {
+            let nf = self.new_faces[t];
+            let v = self.faces[nf as usize].v[1];
+            let g = self.by_start[v as usize];
+            self.faces[nf as usize].nb[1] = g;
+            self.faces[g as usize].nb[2] = nf;
+        }
+        // Hand the visible faces' conflict points to the new faces; points outside none of
+        // them are inside the new hull (or on it) and are dropped.
+        for t in 0..self.visible.len() {
+            let g = self.visible[t];
+            let mut p = self.faces[g as usize].head;
+            while p != NONE {
+                let nxt = self.next[p as usize];
+                if p != eye {
+                    self.assign(0, p);
+                }
+                p = nxt;
+            }
+            let gf = &mut self.faces[g as usize];
+            gf.alive = false;
+            gf.head = NONE;
+            self.free.push(g);
+        }
+        for t in 0..self.new_faces.len() {
+            let nf = self.new_faces[t];
+            if self.faces[nf as usize].head != NONE {
+                self.todo.push(nf);
+            }
+        }
+        Ok(())
+    }
+}
+
+/// Disjoint sets over face indices.
+struct UnionFind {
+    parent: Vec<usize>,
+}
+
+impl UnionFind {
+    fn new(n: usize) -> Self {
+        Self {
+            parent: (0..n).collect(),
+        }
+    }
+    fn find(&mut self, mut x: usize) -> usize {
+        while self.parent[x] != x {
+            self.parent[x] = self.parent[self.parent[x]];
+            x = self.parent[x];
+        }
+        x
+    }
+    fn union(&mut self, a: usize, b: usize) {
+        let (ra, rb) = (self.find(a), self.find(b));
+        if ra != rb {
+            self.parent[ra.max(rb)] = ra.min(rb);
+        }
+    }
+}
+
+/// An edge `u < v` shared by faces `f` (where it runs `u → v` or `v → u`) and `g`, with the
+/// position in `g` of `g`'s vertex off the edge.
+struct EdgePair {
+    u: u32,
+    v: u32,
+    f: u32,
+    g: u32,
+    g_opp: u8,
+}
+
+/// The edges of a triangulated closed surface, each with its two faces. `None` when an index
+/// is out of range, or some edge is not shared by exactly two consistently oriented faces.
+fn edge_pairs(faces: &[[u32; 3]], nv: usize) -> Option<Vec<EdgePair>> {
+    // (from, to, face, position of the vertex off the edge).
+    let mut half: Vec<(u32, u32, u32, u8)> = Vec::with_capacity(faces.len() * 3);
+    for (f, t) in faces.iter().enumerate() {
+        for k in 0..3 {
+            let (u, v) = (t[k], t[(k + 1) % 3]);
+            if u as usize >= nv || v as usize >= nv || u == v {
+                return None;
+            }
+            half.push((u, v, f as u32, ((k + 2) % 3) as u8));
+        }
+    }
+    half.sort_unstable_by_key(|h| (h.0.min(h.1), h.0.max(h.1), h.0));
+    if half.len() % 2 != 0 {
+        return None;
+    }
+    let mut out = Vec::with_capacity(half.len() / 2);
+    for pair in half.chunks_exact(2) {
+        let (a, b) = (pair[0], pair[1]);
+        // Same undirected edge, opposite directions.
+        if a.0 != b.1 || a.1 != b.0 {
+            return None;
+        }
+        out.push(EdgePair {
+            u: a.0.min(a.1),
+            v: a.0.max(a.1),
+            f: a.2,
+            g: b.2,
+            g_opp: b.3,
+        });
+    }
+    // Each undirected edge exactly twice.
+    for w in out.windows(2) {
+        if w[0].u == w[1].u && w[0].v == w[1].v {
+            return None;
+        }
+    }
+    Some(out)
+}
+
+fn solid_hull(ctx: &Ctx, points: &[Vec3], tet: [usize; 4]) -> Result<Hull, BoundError> {
+    let mut qh = Quickhull::new(ctx);
+    qh.init(tet)?;
+    qh.run()?;
+    let n = ctx.p.len();
+    let alive: Vec<u32> = (0..qh.faces.len() as u32)
+        .filter(|&f| qh.faces[f as usize].alive)
+        .collect();
+    // Vertices: those of live faces, by input index.
+    let mut map = vec![NONE; n];
+    for &f in &alive {
+        for v in qh.faces[f as usize].v {
+            map[v as usize] = 0;
+        }
+    }
+    if !ctx.robust {
+        canonical_duplicates(ctx, &mut map, &mut qh, &alive);
+    }
+    let mut input_index = Vec::new();
+    for (i, m) in map.iter_mut().enumerate() {
+        if *m != NONE {
+            *m = input_index.len() as u32;
+            input_index.push(i as u32);
+        }
+    }
+    let vertices: Vec<Vec3> = input_index.iter().map(|&i| points[i as usize]).collect();
+    // Flat facets: union of faces across edges whose opposite vertex is coplanar (exact).
+    let mut slot = vec![NONE; qh.faces.len()];
+    for (t, &f) in alive.iter().enumerate() {
+        slot[f as usize] = t as u32;
+    }
+    let mut uf = UnionFind::new(alive.len());
+    for (t, &f) in alive.iter().enumerate() {
+        let face = qh.faces[f as usize];
+        for k in 0..3 {
+            let h = face.nb[k];
+            if h <= f {
+                continue;
+            }
+            let hf = qh.faces[h as usize];
+            let u = face.v[(k + 1) % 3];
+            let Some(j) = (0..3).find(|&j| hf.nb[j] == f && hf.v[j] == u) else {
+                continue;
+            };
+            let opp = hf.v[(j + 2) % 3];
+            if ctx.side(&qh.planes[f as usize], &face.v, opp).0 == 0 {
+                uf.union(t, slot[h as usize] as usize);
+            }
+        }
+    }
+    // One padded plane per facet, from its best-shaped triangle.
+    let mut best = vec![(f64::NEG_INFINITY, NONE); alive.len()];
+    for (t, &f) in alive.iter().enumerate() {
+        let r = uf.find(t);
+        let nn = qh.planes[f as usize].n;
+        let w = dot(nn, nn);
+        if w > best[r].0 || best[r].1 == NONE {
+            best[r] = (w, f);
+        }
+    }
+    let mut plane_of_root: Vec<Option<Plane>> = vec![None; alive.len()];
+    let mut faces = Vec::with_capacity(alive.len());
+    let mut planes = Vec::with_capacity(alive.len());
+    for (t, &f) in alive.iter().enumerate() {
+        let r = uf.find(t);
+        let pl = match plane_of_root[r] {
+            Some(p) => p,
+            None => {
+                let v = qh.faces[best[r].1 as usize].v;
+                let p = ctx
+                    .padded_plane(v[0], v[1], v[2])
+                    .ok_or(BoundError::Overflow {
+                        precision: precision_name(),
+                    })?;
+                plane_of_root[r] = Some(p);
+                p
+            }
+        };
+        let v = qh.faces[f as usize].v;
+        faces.push(v.map(|x| map[x as usize]));
+        planes.push(pl);
+    }
+    Ok(Hull {
+        dim: 3,
+        vertices,
+        input_index,
+        faces,
+        planes,
+    })
+}
+
+/// Rational mode only (where the float distances that break ties may overflow): renames each
+/// hull vertex to the smallest input index with the same coordinates.
+fn canonical_duplicates(ctx: &Ctx, map: &mut [u32], qh: &mut Quickhull, alive: &[u32]) {
+    use std::collections::HashMap;
+    let key = |q: [f64; 3]| q.map(|x| (x + 0.0).to_bits());
+    let mut first: HashMap<[u64; 3], u32> = HashMap::new();
+    for (i, m) in map.iter().enumerate() {
+        if *m != NONE {
+            first.insert(key(ctx.p[i]), i as u32);
+        }
+    }
+    for (i, q) in ctx.p.iter().enumerate() {
+        if let Some(e) = first.get_mut(&key(*q)) {
+            if (i as u32) < *e {
+                *e = i as u32;
+            }
+        }
+    }
+    let mut rename = vec![NONE; map.len()];
+    for (i, m) in map.iter_mut().enumerate() {
+        if *m != NONE {
+            rename[i] = first.get(&key(ctx.p[i])).copied().unwrap_or(i as u32);
+            *m = NONE;
+        }
+    }
+    for &f in alive {
+        let face = &mut qh.faces[f as usize];
+        face.v = face.v.map(|v| rename[v as usize]);
+        for v in face.v {
+            map[v as usize] = 0;
+        }
+    }
 }
