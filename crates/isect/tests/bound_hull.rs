@@ -728,9 +728,10 @@ const MESHES: [&str; 17] = [
 ];
 
 /// The meshes' referenced points, read once for both twins.
+type MeshPoints = Vec<(&'static str, Vec<[f64; 3]>)>;
+
 fn mesh_points() -> &'static [(&'static str, Vec<[f64; 3]>)] {
-    static CACHE: std::sync::OnceLock<Vec<(&'static str, Vec<[f64; 3]>)>> =
-        std::sync::OnceLock::new();
+    static CACHE: std::sync::OnceLock<MeshPoints> = std::sync::OnceLock::new();
     CACHE.get_or_init(|| {
         if common_mesh::mesh_dir().is_none() {
             return Vec::new();

@@ -1068,7 +1068,7 @@ fn edge_pairs(faces: &[[u32; 3]], nv: usize) -> Option<Vec<EdgePair>> {
         }
     }
     half.sort_unstable_by_key(|h| (h.0.min(h.1), h.0.max(h.1), h.0));
-    if half.len() % 2 != 0 {
+    if !half.len().is_multiple_of(2) {
         return None;
     }
     let mut out = Vec::with_capacity(half.len() / 2);
