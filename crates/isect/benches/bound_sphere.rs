@@ -73,7 +73,7 @@ fn main() {
     let rots = rotations(16);
     let meshes = mesh_files::load_all(&dir);
     // Per method: (total ns, total vertices, sum of ratios, count, max ratio).
-    let mut all: Vec<(f64, f64, f64, usize, f64)> = vec![(0.0, 0.0, 0.0, 0, 0.0); 8];
+    let mut all: Vec<(f64, f64, f64, usize, f64)> = vec![(0.0, 0.0, 0.0, 0, 0.0); 10];
     for mesh in &meshes {
         if only.as_deref().is_some_and(|o| !mesh.name.contains(o)) {
             continue;
@@ -124,15 +124,74 @@ fn main() {
             a.3 += ratios.len();
             a.4 = a.4.max(max);
         }
+        // The f64 twin for the main methods (ratio to the f64 Welzl sphere).
+        use isect::f64::bound::sphere as s64;
+        let sets64: Vec<Vec<glam::DVec3>> = sets
+            .iter()
+            .map(|s| {
+                s.iter()
+                    .map(|p| glam::DVec3::new(p.x as f64, p.y as f64, p.z as f64))
+                    .collect()
+            })
+            .collect();
+        let exact64: Vec<f64> = sets64
+            .iter()
+            .map(|s| s64::welzl(s).unwrap().radius)
+            .collect();
+        for (k, (label, f)) in [
+            ("welzl_f64", s64::welzl as fn(&[glam::DVec3]) -> _),
+            ("fast_f64", s64::fast),
+        ]
+        .into_iter()
+        .enumerate()
+        {
+            let ratios: Vec<f64> = sets64
+                .iter()
+                .zip(&exact64)
+                .map(|(s, &e)| f(s).unwrap().radius / e)
+                .collect();
+            let mean = ratios.iter().sum::<f64>() / ratios.len() as f64;
+            let max = ratios.iter().cloned().fold(0.0, f64::max);
+            let verts = (pts.len() * sets64.len()) as f64;
+            let start = cpu_time::ProcessTime::now();
+            let mut reps = 0u64;
+            while start.elapsed().as_millis() < budget_ms as u128 || reps == 0 {
+                for s in &sets64 {
+                    black_box(f(black_box(s)).ok());
+                }
+                reps += 1;
+            }
+            let ns = start.elapsed().as_nanos() as f64 / (reps as f64 * verts);
+            println!(
+                "TABLE bound_sphere {:<9} {:<14} {:>7.2} ns/vertex  ratio mean {:.5} max {:.5}  ({} vertices)",
+                label,
+                name,
+                ns,
+                mean,
+                max,
+                pts.len()
+            );
+            let a = &mut all[8 + k];
+            a.0 += ns * pts.len() as f64;
+            a.1 += pts.len() as f64;
+            a.2 += ratios.iter().sum::<f64>();
+            a.3 += ratios.len();
+            a.4 = a.4.max(max);
+        }
     }
-    for (mi, &method) in SphereMethod::ALL.iter().enumerate() {
-        let a = all[mi];
+    for (mi, name) in SphereMethod::ALL
+        .iter()
+        .map(|m| m.name().to_string())
+        .chain(["welzl_f64".to_string(), "fast_f64".to_string()])
+        .enumerate()
+    {
+        let Some(&a) = all.get(mi) else { continue };
         if a.3 == 0 {
             continue;
         }
         println!(
             "TABLE bound_sphere {:<9} {:<14} {:>7.2} ns/vertex  ratio mean {:.5} max {:.5}  (all meshes, vertex-weighted time)",
-            method.name(),
+            name,
             "ALL",
             a.0 / a.1,
             a.2 / a.3 as f64,

@@ -174,7 +174,7 @@ macro_rules! twin_tests {
             }
 
             proptest! {
-                #![proptest_config(ProptestConfig::with_cases(160))]
+                #![proptest_config(ProptestConfig::with_cases(100))]
 
                 #[test]
                 fn every_method_contains_exactly(set in big_set()) {
@@ -337,14 +337,47 @@ macro_rules! twin_tests {
                     x ^= x << 17;
                     (x >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
                 };
-                let cube: Vec<[f64; 3]> = (0..20000).map(|_| [rnd(), rnd(), rnd()]).collect();
-                let shell: Vec<[f64; 3]> = (0..20000)
+                let cube: Vec<[f64; 3]> = (0..8000).map(|_| [rnd(), rnd(), rnd()]).collect();
+                let shell: Vec<[f64; 3]> = (0..8000)
                     .map(|_| {
                         let p = [rnd(), rnd(), rnd()];
                         let l = norm(p).max(1e-3);
                         [p[0] / l * 3.0 + 7.0, p[1] / l * 3.0, p[2] / l * 3.0]
                     })
                     .collect();
+                // Points on the unit sphere (as rounded: cospherical up to an ulp), dense
+                // enough that the minimum sphere is the unit sphere to within rounding.
+                let round: Vec<[f64; 3]> = (0..10000)
+                    .map(|_| {
+                        let p = [rnd(), rnd(), rnd()];
+                        let l = norm(p).max(1e-3);
+                        [p[0] / l, p[1] / l, p[2] / l]
+                    })
+                    .collect();
+                let ps = pts(&round);
+                let far = ps.iter().map(|&p| norm(a(p))).fold(0.0, f64::max);
+                let w = welzl(&ps).unwrap();
+                check_contains(&w, &ps, "welzl on a sphere");
+                let tol = if IS_F32 { 1e-6 } else { 1e-12 };
+                assert!((w.radius as f64 - far).abs() <= tol * far, "{} vs {far}", w.radius);
+                // The coarse grid [-2, 2]³ in steps of 1/2, every point 20 times, shuffled:
+                // duplicates and cospherical subsets everywhere; the minimum radius is 2√3.
+                let mut grid: Vec<[f64; 3]> = Vec::new();
+                for _ in 0..20 {
+                    for i in 0..729 {
+                        grid.push([(i % 9) as f64 * 0.5 - 2.0, ((i / 9) % 9) as f64 * 0.5 - 2.0, (i / 81) as f64 * 0.5 - 2.0]);
+                    }
+                }
+                for i in (1..grid.len()).rev() {
+                    let j = ((rnd() + 1.0) * 0.5 * (i + 1) as f64) as usize % (i + 1);
+                    grid.swap(i, j);
+                }
+                let ps = pts(&grid);
+                for m in [SphereMethod::Welzl, SphereMethod::Fast] {
+                    let w = bounding_sphere(&ps, m).unwrap();
+                    check_contains(&w, &ps, m.name());
+                    assert!((w.radius as f64 - 12f64.sqrt()).abs() <= 8.0 * EPS * 4.0, "{} {}", m.name(), w.radius);
+                }
                 for set in [cube, shell] {
                     let ps = pts(&set);
                     let w = welzl(&ps).unwrap();

@@ -5,14 +5,17 @@
 //! proven rounding-error bound, and the radius is rounded up past it. So `|p − c|² ≤ r²`
 //! holds in rational arithmetic on the stored values, with no tolerance.
 //!
-//! | method | what it is | fit |
+//! | method | what it is | fit on the shared meshes (radius / minimum, mean and max) |
 //! |---|---|---|
-//! | [`aabb_centred`] | AABB centre, half the AABB diagonal | loosest |
-//! | [`two_pass`] | AABB centre, farthest point | book's second pass |
-//! | [`ritter`] | Ritter's extremal pair, then growth | a few % over optimal |
-//! | [`epos6`], [`epos14`], [`epos26`] | Larsson's EPOS-k | about 1 % over |
+//! | [`aabb_centred`] | AABB centre, half the AABB diagonal | 1.28, 1.50 |
+//! | [`two_pass`] | AABB centre, farthest point | 1.059, 1.21 |
+//! | [`ritter`] | Ritter's extremal pair, then growth | 1.037, 1.17 |
+//! | [`epos6`], [`epos14`], [`epos26`] | Larsson's EPOS-k | 1.0065 / 1.0016 / 1.0008; max 1.044 / 1.014 / 1.010 |
 //! | [`welzl`] | the minimum enclosing sphere | exact (up to rounding) |
-//! | [`fast`] | EPOS-14 extremes, then Welzl on the outliers, capped | optimal or within 1e-3 |
+//! | [`fast`] | Welzl's fit with bounded work (the default) | 1.00000, 1.00002 |
+//!
+//! (Measured by the `bound_sphere` bench over the referenced vertices of the shared meshes,
+//! as supplied and under 16 random rotations, `f32`.)
 //!
 //! The fits are computed in `f64` for both twins (an `f32` converts exactly).
 
@@ -80,8 +83,7 @@ impl SphereMethod {
 /// Every method contains every point exactly (rational arithmetic on the stored centre and
 /// radius). Errors: [`BoundError::Empty`] for no point, [`BoundError::NonFinite`] with the
 /// first index holding a NaN or infinite coordinate, [`BoundError::Overflow`] when the radius
-/// (or a k-DOP projection) of finite points is not representable, and
-/// [`BoundError::TooMany`] for the EPOS methods beyond `u32::MAX` points.
+/// (or an EPOS projection) of finite points is not representable.
 pub fn bounding_sphere(points: &[Vec3], method: SphereMethod) -> Result<Sphere, BoundError> {
     match method {
         SphereMethod::AabbCentred => aabb_centred(points),
@@ -325,10 +327,10 @@ pub fn two_pass(points: &[Vec3]) -> Result<Sphere, BoundError> {
 /// distance); one pass then grows it to take in each point outside, moving the centre toward
 /// the point by `(d − r)/2` and setting the radius to `(d + r)/2`.
 ///
-/// Approximate: typically a few percent above the minimum sphere (on the shared meshes about
-/// 1.05 on average, up to about 1.15). The growth runs in `f64`; the stored radius is Ritter's
-/// radius, raised if needed so that the rounded centre contains every point exactly. Errors
-/// as [`bounding_sphere`].
+/// Approximate: typically a few percent above the minimum sphere (on the shared meshes 1.037
+/// on average, up to 1.17). The growth runs in `f64`; the stored radius is Ritter's radius,
+/// raised if needed so that the rounded centre contains every point exactly. Errors as
+/// [`bounding_sphere`].
 pub fn ritter(points: &[Vec3]) -> Result<Sphere, BoundError> {
     let sc = scan(points)?;
     let mut best = (f64::NEG_INFINITY, 0usize, 0usize);
@@ -389,41 +391,65 @@ fn grow(points: &[Vec3], mut c: P, mut r: f64) -> (P, f64) {
 
 /// Indices of (approximately) extreme points along the `N` k-DOP normals, computed in the
 /// twin's precision (a near-tie may pick a point whose exact projection is a few ulps short
-/// of the extreme; the EPOS fits do not depend on it), and validation of the input.
+/// of the extreme; the EPOS fits do not depend on it), and validation of the input. The
+/// normals are taken three at a time as the lanes of a vector, blocks of points first
+/// reduce to a per-lane minimum and maximum, and only a block that improves on the running
+/// extremes is searched for the point.
 fn approx_extremes<const N: usize>(
     points: &[Vec3],
 ) -> Result<([usize; N], [usize; N]), BoundError> {
+    const G: usize = 5; // at most 13 normals, in groups of 3
     if points.is_empty() {
         return Err(BoundError::Empty);
     }
     let nrm = Kdop::<N>::normals();
-    let mut lo = [Real::INFINITY; N];
-    let mut hi = [Real::NEG_INFINITY; N];
-    let mut lo_i = [0usize; N];
-    let mut hi_i = [0usize; N];
+    let ng = N.div_ceil(3).min(G);
+    let pick = |g: usize, l: usize| {
+        nrm.get((3 * g + l).min(N - 1))
+            .copied()
+            .unwrap_or(Vec3::ZERO)
+    };
+    let coef = |f: fn(Vec3) -> Real| -> [Vec3; G] {
+        core::array::from_fn(|g| Vec3::new(f(pick(g, 0)), f(pick(g, 1)), f(pick(g, 2))))
+    };
+    let (cx, cy, cz) = (coef(|v| v.x), coef(|v| v.y), coef(|v| v.z));
+    let proj = |g: usize, p: Vec3| {
+        if g == 0 {
+            p
+        } else {
+            cx[g] * Vec3::splat(p.x) + cy[g] * Vec3::splat(p.y) + cz[g] * Vec3::splat(p.z)
+        }
+    };
+    let mut lo = [Vec3::splat(Real::INFINITY); G];
+    let mut hi = [Vec3::splat(Real::NEG_INFINITY); G];
+    let mut lo_i = [[0usize; 3]; G];
+    let mut hi_i = [[0usize; 3]; G];
     let mut flag = Vec3::ZERO;
     for (ci, ch) in points.chunks(CHUNK).enumerate() {
         for &p in ch {
             flag += p * 0.0;
         }
-        for k in 0..N {
-            let n = nrm[k];
-            let mut s: [Real; CHUNK] = [0.0; CHUNK];
-            for (sj, &p) in s.iter_mut().zip(ch) {
-                *sj = n.x * p.x + n.y * p.y + n.z * p.z;
+        for g in 0..ng {
+            let (mut cl, mut chi) = (lo[g], hi[g]);
+            for &p in ch {
+                let s = proj(g, p);
+                cl = cl.min(s);
+                chi = chi.max(s);
             }
-            let (mut cmin, mut cmax) = (Real::INFINITY, Real::NEG_INFINITY);
-            for &v in s.iter().take(ch.len()) {
-                cmin = if v < cmin { v } else { cmin };
-                cmax = if v > cmax { v } else { cmax };
-            }
-            if cmin < lo[k] {
-                lo[k] = cmin;
-                lo_i[k] = ci * CHUNK + s.iter().position(|&v| v == cmin).unwrap_or(0);
-            }
-            if cmax > hi[k] {
-                hi[k] = cmax;
-                hi_i[k] = ci * CHUNK + s.iter().position(|&v| v == cmax).unwrap_or(0);
+            if cl.cmplt(lo[g]).any() || chi.cmpgt(hi[g]).any() {
+                for (j, &p) in ch.iter().enumerate() {
+                    let s = proj(g, p);
+                    for l in 0..3 {
+                        if s[l] < lo[g][l] {
+                            lo[g][l] = s[l];
+                            lo_i[g][l] = ci * CHUNK + j;
+                        }
+                        if s[l] > hi[g][l] {
+                            hi[g][l] = s[l];
+                            hi_i[g][l] = ci * CHUNK + j;
+                        }
+                    }
+                }
             }
         }
     }
@@ -431,12 +457,15 @@ fn approx_extremes<const N: usize>(
         let index = points.iter().position(|p| !p.is_finite()).unwrap_or(0);
         return Err(BoundError::NonFinite { index });
     }
-    if lo.iter().chain(hi.iter()).any(|v| !v.is_finite()) {
+    if (0..ng).any(|g| !(lo[g].is_finite() && hi[g].is_finite())) {
         return Err(BoundError::Overflow {
             precision: PRECISION,
         });
     }
-    Ok((lo_i, hi_i))
+    Ok((
+        core::array::from_fn(|k| lo_i[k / 3][k % 3]),
+        core::array::from_fn(|k| hi_i[k / 3][k % 3]),
+    ))
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -843,23 +872,24 @@ fn collect_search(
 /// and Welzl's move-to-front recursion refits the support together with them, in a random
 /// order drawn from a fixed seed (so results are reproducible), until no point lies outside.
 /// Each refit grows the ball strictly, so this ends; in practice after two passes over all
-/// points (expected linear time). The ball through 2–4 support points is built incrementally
+/// points (expected linear time; a cap of 64 refits guards against rounding-level creep). The ball through 2–4 support points is built incrementally
 /// (Gram–Schmidt on the boundary points, in `f64`, relative to the data's centre and scaled to
 /// unit extent), which stays accurate on cospherical, coplanar, collinear and duplicate
 /// points: a point numerically in the affine hull of the boundary never becomes a boundary
 /// point.
 ///
 /// Exact containment; optimal up to rounding: points outside the fitted ball by less than the
-/// rounding of the distance passes (about 1e-6 of the radius in the `f32` twin, 1e-12 in
+/// rounding of the distance passes (about 5e-7 of the radius in the `f32` twin, 1e-12 in
 /// `f64`) are not refitted but covered by the final radius, so the radius exceeds the exact
 /// minimum by at most that fraction plus the rounding of the centre to the twin
-/// (`√3·ulp(|c|)`) and of the radius (one ulp). Errors as [`bounding_sphere`].
+/// (`√3·ulp(|c|)`) and of the proven radius bound (a few ulps). Errors as
+/// [`bounding_sphere`].
 pub fn welzl(points: &[Vec3]) -> Result<Sphere, BoundError> {
     let sc = scan(points)?;
     let frame = Frame::new(&sc);
     let mut fit = Fit::new(axis_seed(points, &sc, &frame));
     fit.presample(points, &frame, 1024)?;
-    let (cw, smax) = fit.run(points, &frame, usize::MAX)?;
+    let (cw, smax) = fit.run(points, &frame, 64)?;
     finish(points, &frame, cw, smax)
 }
 
@@ -871,24 +901,25 @@ fn axis_seed(points: &[Vec3], sc: &Scan, frame: &Frame) -> Vec<P> {
         .collect()
 }
 
-/// The default sphere: [`welzl`]'s fit with a fixed amount of work, the minimum sphere in
+/// The default sphere: [`welzl`]'s fit with a bounded amount of work, the minimum sphere in
 /// nearly every case (RTR4 §22.3.2).
 ///
 /// The exact minimum sphere of the six axis-extreme points and of a stride sample of about
-/// 1024 points, then exactly two passes over all points: the first collects the points
-/// outside and refits the support with them exactly (as [`welzl`]), the second sets the
-/// radius to take in every point about the refitted centre. Unlike [`welzl`], which repeats
-/// passes until nothing is outside, the work is bounded: the scan, two passes and the fits of
-/// the outliers. Approximate only when the second pass still finds points outside; on the
-/// shared meshes (as supplied and rotated) the radius equals the exact one (ratio 1.00000 on
-/// every one, see the `bound_sphere` bench). Exact containment. Errors as
-/// [`bounding_sphere`].
+/// 1024 points, then at most three passes over all points: each of the first two collects
+/// the points outside and refits the support with them exactly (as [`welzl`]); the pass
+/// after the last refit sets the radius to take in every point about the refitted centre.
+/// Unlike [`welzl`], which repeats passes until nothing is outside, the work is bounded (the
+/// scan, three passes, and the fits of the outliers); on most inputs the second pass already
+/// finds nothing outside and the result is [`welzl`]'s. Approximate only when the third pass
+/// still finds points outside: on the shared meshes (as supplied and under 16 rotations) the
+/// radius is within 1.00002 of the minimum, 1.00000 on average (see the `bound_sphere`
+/// bench). Exact containment. Errors as [`bounding_sphere`].
 pub fn fast(points: &[Vec3]) -> Result<Sphere, BoundError> {
     let sc = scan(points)?;
     let frame = Frame::new(&sc);
     let mut fit = Fit::new(axis_seed(points, &sc, &frame));
     fit.presample(points, &frame, 1024)?;
-    let (cw, smax) = fit.run(points, &frame, 1)?;
+    let (cw, smax) = fit.run(points, &frame, 2)?;
     finish(points, &frame, cw, smax)
 }
 
@@ -953,24 +984,25 @@ fn epos<const N: usize>(points: &[Vec3]) -> Result<Sphere, BoundError> {
 /// EPOS-6 (Larsson 2008): extreme points along the 3 axes, their exact sphere, then Ritter's
 /// growth pass (RTR4 §22.3.2 cites the family through Ritter and Welzl).
 ///
-/// Approximate: on the shared meshes within a few percent of the minimum sphere. The stored
-/// radius is the grown radius, raised if needed so that the rounded centre contains every
-/// point exactly. Errors as [`bounding_sphere`].
+/// Approximate: on the shared meshes 1.0065 times the minimum radius on average, up to
+/// 1.044. The stored radius is the grown radius, raised if needed so that the rounded centre
+/// contains every point exactly. Errors as [`bounding_sphere`].
 pub fn epos6(points: &[Vec3]) -> Result<Sphere, BoundError> {
     epos::<3>(points)
 }
 
 /// EPOS-14 (Larsson 2008): extreme points along the 7 directions of the 14-DOP (axes and cube
-/// diagonals), their exact sphere, then Ritter's growth pass. Approximate (about 1 % over the
-/// minimum); exact containment as [`epos6`]. Errors as [`bounding_sphere`].
+/// diagonals), their exact sphere, then Ritter's growth pass. Approximate (on the shared
+/// meshes 1.0016 times the minimum radius on average, up to 1.014); exact containment as
+/// [`epos6`]. Errors as [`bounding_sphere`].
 pub fn epos14(points: &[Vec3]) -> Result<Sphere, BoundError> {
     epos::<7>(points)
 }
 
 /// EPOS-26 (Larsson 2008): extreme points along the 13 directions of the 26-DOP (axes,
 /// diagonals, edge directions), their exact sphere, then Ritter's growth pass. Approximate
-/// (under 1 % over the minimum); exact containment as [`epos6`]. Errors as
-/// [`bounding_sphere`].
+/// (on the shared meshes 1.0008 times the minimum radius on average, up to 1.010); exact
+/// containment as [`epos6`]. Errors as [`bounding_sphere`].
 pub fn epos26(points: &[Vec3]) -> Result<Sphere, BoundError> {
     epos::<13>(points)
 }
