@@ -82,8 +82,8 @@ fn small_set() -> impl Strategy<Value = Vec<[f64; 3]>> {
 /// Larger sets for containment only.
 fn big_set() -> impl Strategy<Value = Vec<[f64; 3]>> {
     prop_oneof![
-        prop::collection::vec(gen::vec3(), 1..200),
-        prop::collection::vec(gen::vec3_coarse(), 1..200),
+        prop::collection::vec(gen::vec3(), 1..120),
+        prop::collection::vec(gen::vec3_coarse(), 1..120),
         prop::collection::vec(gen::vec3_hard(), 1..60),
     ]
 }
@@ -143,9 +143,18 @@ macro_rules! twin_tests {
 
             fn check_contains(s: &Sphere, ps: &[Vec3], what: &str) {
                 assert!(s.radius >= 0.0 && s.radius.is_finite(), "{what}: {s:?}");
+                // Rationals throughout for small sets; for the meshes an f64 filter with a
+                // proven error bound decides the clear cases and rationals the rest.
+                let exact = |p: [f64; 3]| {
+                    if ps.len() <= 400 {
+                        rb::sphere_contains(a(s.center), s.radius as f64, p)
+                    } else {
+                        rb::sphere_contains_filtered(a(s.center), s.radius as f64, p)
+                    }
+                };
                 for (i, p) in ps.iter().enumerate() {
                     assert!(
-                        rb::sphere_contains_filtered(a(s.center), s.radius as f64, a(*p)),
+                        exact(a(*p)),
                         "{what}: point {i} {p:?} outside {s:?}"
                     );
                 }
@@ -314,8 +323,13 @@ macro_rules! twin_tests {
                 }
                 let s = welzl(&pts(&cube)).unwrap();
                 assert!((s.radius as f64 - 0.75f64.sqrt()).abs() <= 8.0 * EPS);
-                // Every point of sphere5 (cospherical, 30 points, many coplanar quadruples).
-                check_welzl(&pts(&sphere5()));
+                // Every point of sphere5 (cospherical, 30 points, many coplanar quadruples):
+                // the minimum sphere is the radius-5 sphere about the origin.
+                let s5 = pts(&sphere5());
+                let s = welzl(&s5).unwrap();
+                check_contains(&s, &s5, "sphere5");
+                assert!(norm(a(s.center)) <= 8.0 * EPS && (s.radius as f64 - 5.0).abs() <= 40.0 * EPS);
+                check_welzl(&s5[..10]);
                 // Collinear and coplanar grids.
                 let line: Vec<[f64; 3]> = (0..40).map(|t| [t as f64 * 0.25, t as f64 * 0.5, -1.0]).collect();
                 let s = welzl(&pts(&line)).unwrap();

@@ -78,6 +78,13 @@ impl SphereMethod {
     }
 }
 
+/// The default method: [`SphereMethod::Fast`].
+impl Default for SphereMethod {
+    fn default() -> Self {
+        SphereMethod::Fast
+    }
+}
+
 /// The bounding sphere of `points` by `method` (RTR4 §22.3.2); see each method's function.
 ///
 /// Every method contains every point exactly (rational arithmetic on the stored centre and
