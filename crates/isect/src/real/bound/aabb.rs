@@ -21,10 +21,12 @@ pub(crate) const PRECISION: &str = if IS_F32 { "f32" } else { "f64" };
 /// extremal points DiTO and EPOS start from).
 ///
 /// RTR4 §22.3.1 and §22.3.4. The slab ends are the exact extreme projections rounded outward
-/// (see the module documentation); the recorded point is the first (lowest index) input point
-/// whose exact projection is extreme, so `n_i · p` equals the stored end exactly whenever that
-/// projection is representable (always in the `f32` twin for coordinates of similar
-/// magnitude), and lies within one unit in the last place inside it otherwise.
+/// (see the module documentation). The recorded point's exact projection rounds outward to
+/// the stored end: it equals the end whenever the extreme projection is representable, and
+/// lies within one unit in the last place inside it otherwise. When the sums are provably
+/// exact (the `f32` twin, coordinates within a factor of about 2^28 of each other) it is the
+/// lowest-index point with the extreme projection; otherwise the lowest-index point among
+/// those whose projections round to the end.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct KdopExtremes<const N: usize> {
     /// The k-DOP.
