@@ -406,6 +406,8 @@ struct Ctx {
     robust: bool,
     /// Per-axis extent of the scaled points, rounded up.
     ext: [f64; 3],
+    /// Per-axis largest magnitude of the scaled points.
+    mag: [f64; 3],
     /// Diagonal of the scaled points' bounding box, rounded up.
     diam: f64,
     /// Multiplies scaled lengths back to input units (an exact power of two).
@@ -415,24 +417,30 @@ struct Ctx {
 impl Ctx {
     fn new(points: &[Vec3]) -> Result<Self, BoundError> {
         let mut p = Vec::with_capacity(points.len());
-        let mut max_abs = 0.0f64;
+        let (mut lo, mut hi) = ([f64::INFINITY; 3], [f64::NEG_INFINITY; 3]);
         let mut min_nz = f64::INFINITY;
         for (index, v) in points.iter().enumerate() {
             let q = super::super::to_f64x3(*v);
-            if !(q[0].is_finite() && q[1].is_finite() && q[2].is_finite()) {
+            if !(q[0].is_finite() & q[1].is_finite() & q[2].is_finite()) {
                 return Err(BoundError::NonFinite { index });
             }
-            for c in q {
-                let a = c.abs();
-                max_abs = max_abs.max(a);
-                if a > 0.0 && a < min_nz {
-                    min_nz = a;
-                }
+            for k in 0..3 {
+                lo[k] = lo[k].min(q[k]);
+                hi[k] = hi[k].max(q[k]);
+                let a = q[k].abs();
+                min_nz = min_nz.min(if a > 0.0 { a } else { f64::INFINITY });
             }
             p.push(q);
         }
+        let mut mag = [0.0f64; 3];
+        for k in 0..3 {
+            mag[k] = lo[k].abs().max(hi[k].abs());
+        }
+        let max_abs = mag[0].max(mag[1]).max(mag[2]);
+        // Scale by a power of two only when the magnitudes leave [1e-45, 1e45] (never for
+        // f32 input), centring them; rationals when even that does not fit.
         let (mut robust, mut scale) = (true, 1.0);
-        if max_abs > 0.0 {
+        if max_abs > 0.0 && !(max_abs <= 1e45 && min_nz >= 1e-45) {
             let k = -(exponent(max_abs) + exponent(min_nz)).div_euclid(2);
             if (-1022..=1023).contains(&k) {
                 scale = pow2(k);
@@ -446,12 +454,10 @@ impl Ctx {
             for q in &mut p {
                 *q = [q[0] * scale, q[1] * scale, q[2] * scale];
             }
-        }
-        let (mut lo, mut hi) = ([f64::INFINITY; 3], [f64::NEG_INFINITY; 3]);
-        for q in &p {
             for k in 0..3 {
-                lo[k] = lo[k].min(q[k]);
-                hi[k] = hi[k].max(q[k]);
+                lo[k] *= scale;
+                hi[k] *= scale;
+                mag[k] *= scale;
             }
         }
         let up = 1.0 + 4.0 * U;
@@ -465,6 +471,7 @@ impl Ctx {
             p,
             robust,
             ext,
+            mag,
             diam,
             unscale: 1.0 / scale,
         })
@@ -519,18 +526,23 @@ impl Ctx {
         let e1 = sub(self.p[b as usize], pa);
         let e2 = sub(self.p[c as usize], pa);
         let n = cross(e1, e2);
+        let off = dot(n, pa);
         let bound = if self.robust {
-            // Each of the six terms w_i e1_j e2_k of the determinant is computed with at most
-            // eight roundings (three differences, two products, one subtraction, two sums),
-            // so |s − S| ≤ γ₈ Σ|w_i| A_i with A_i = |e1_j e2_k| + |e1_k e2_j|, and |w_i| is at
-            // most the extent on axis i. 10u covers γ₈ and the rounding of this bound; no
-            // underflow or overflow occurs in the scaled range.
+            // With A_i = |e1_j e2_k| + |e1_k e2_j|: the computed normal is within 4.1u A_i of
+            // the exact cross product on each axis (two roundings of the differences, one
+            // product, one subtraction), which moves s by at most 4.1u Σ A_i ext_i; the dot
+            // products and the final subtraction round by at most 4.1u Σ |n_i| (|q_i| + |a_i|)
+            // with |n_i| ≤ A_i and |q_i| ≤ mag_i. 5u covers both and the rounding of this
+            // bound; nothing overflows or underflows in the scaled range.
             let m = abs_cross(e1, e2);
-            10.0 * U * (self.ext[0] * m[0] + self.ext[1] * m[1] + self.ext[2] * m[2])
+            5.0 * U
+                * (m[0] * (self.ext[0] + self.mag[0] + pa[0].abs())
+                    + m[1] * (self.ext[1] + self.mag[1] + pa[1].abs())
+                    + m[2] * (self.ext[2] + self.mag[2] + pa[2].abs()))
         } else {
             f64::INFINITY
         };
-        FacePlane { a: pa, n, bound }
+        FacePlane { n, off, bound }
     }
 
     /// Exact side of point `p` against the face with record `pl` and vertices `v`, and the
@@ -633,21 +645,19 @@ impl Ctx {
     }
 }
 
-/// A face's filter record: `s = (p − a) · n` with `n = (b − a) × (c − a)` in floats; the sign
-/// of `s` is the exact side when `|s| > bound`.
+/// A face's filter record: `s = n · p − off` with `n = (b − a) × (c − a)` and `off = n · a`
+/// in floats; the sign of `s` is the exact side when `|s| > bound`.
 #[derive(Clone, Copy, Debug)]
 struct FacePlane {
-    a: [f64; 3],
     n: [f64; 3],
+    off: f64,
     bound: f64,
 }
 
 impl FacePlane {
     #[inline(always)]
     fn eval(&self, q: &[f64; 3]) -> f64 {
-        (q[0] - self.a[0]) * self.n[0]
-            + (q[1] - self.a[1]) * self.n[1]
-            + (q[2] - self.a[2]) * self.n[2]
+        q[0] * self.n[0] + q[1] * self.n[1] + q[2] * self.n[2] - self.off
     }
 }
 
@@ -913,7 +923,10 @@ impl<'c> Quickhull<'c> {
     }
 
     fn run(&mut self) -> Result<(), BoundError> {
-        while let Some(f0) = self.todo.pop() {
+        let mut at = 0;
+        while at < self.todo.len() {
+            let f0 = self.todo[at];
+            at += 1;
             let face0 = self.faces[f0 as usize];
             if !face0.alive || face0.head == NONE {
                 continue;
