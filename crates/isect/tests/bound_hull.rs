@@ -217,6 +217,16 @@ fn orient2(a: [f64; 3], b: [f64; 3], c: [f64; 3], k: usize) -> i8 {
     }
 }
 
+/// `v` divided by its largest magnitude (for float cross products of huge or tiny vectors).
+fn shrink(v: [f64; 3]) -> [f64; 3] {
+    let m = v[0].abs().max(v[1].abs()).max(v[2].abs());
+    if m > 0.0 {
+        v.map(|x| x / m)
+    } else {
+        v
+    }
+}
+
 fn key(p: [f64; 3]) -> [u64; 3] {
     p.map(|x| (x + 0.0).to_bits())
 }
@@ -314,7 +324,7 @@ fn check_polygon(pts: &[[f64; 3]], h: &H) {
     assert_eq!(h.planes.len(), 1);
     let (n, d) = h.planes[0];
     assert!((dot(n, n).sqrt() - 1.0).abs() < 1e-5);
-    let c = cross(sub(v1, v0), sub(v2, v0));
+    let c = cross(shrink(sub(v1, v0)), shrink(sub(v2, v0)));
     assert!(
         dot(n, c) > 0.0,
         "plane normal against the polygon's orientation"
@@ -375,7 +385,7 @@ fn check_solid(pts: &[[f64; 3]], h: &H, budget: usize) {
                 "point {p:?} outside plane {n:?} {d:e}"
             );
         }
-        let fnrm = cross(sub(b, a), sub(c, a));
+        let fnrm = cross(shrink(sub(b, a)), shrink(sub(c, a)));
         let l = dot(fnrm, fnrm).sqrt();
         if l.is_finite() && l > 0.0 {
             assert!(dot(*n, fnrm) / l > 0.0, "plane normal points inward");
@@ -1099,4 +1109,73 @@ fn f64_extreme_magnitudes() {
     let mut got = h.input_index.clone();
     got.sort_unstable();
     assert_eq!(got, brute_vertices(&base));
+}
+
+/// Both twins decide exactly on the same values, so on f32-representable input they build the
+/// same hull (vertices, faces, dimension); only the planes' precision differs.
+#[test]
+fn twins_agree() {
+    use isect::f32::bound::hull::quickhull as q32;
+    use isect::f64::bound::hull::quickhull as q64;
+    let mut s = 17u64;
+    let sets: Vec<Vec<[f64; 3]>> = vec![
+        (0..2000)
+            .map(|_| [lcg(&mut s), lcg(&mut s), lcg(&mut s)].map(|x| x as f32 as f64))
+            .collect(),
+        sphere_points(1000, 3),
+        cube_with_extras(),
+        lattice_sphere(),
+        (0..200)
+            .map(|_| [lcg(&mut s), lcg(&mut s), 0.0].map(|x| (x * 8.0).floor() / 4.0))
+            .collect(),
+    ];
+    for p in &sets {
+        let a: Vec<glam::Vec3A> = p
+            .iter()
+            .map(|v| glam::Vec3A::new(v[0] as f32, v[1] as f32, v[2] as f32))
+            .collect();
+        let b: Vec<glam::DVec3> = p
+            .iter()
+            .map(|v| glam::DVec3::new(v[0], v[1], v[2]))
+            .collect();
+        let (ha, hb) = (q32(&a).unwrap(), q64(&b).unwrap());
+        assert_eq!(ha.dim, hb.dim);
+        assert_eq!(ha.input_index, hb.input_index);
+        assert_eq!(ha.faces, hb.faces);
+    }
+}
+
+/// A flat set in the f64 twin's rational mode: the polygon and its plane.
+#[test]
+fn f64_extreme_magnitudes_flat() {
+    use isect::f64::bound::hull::quickhull;
+    use isect::f64::Vec3;
+    let base = [
+        [0.0, 0.0, 1e-300],
+        [1e300, 0.0, 1e-300],
+        [0.0, 1e300, 1e-300],
+        [1e-300, 1e-300, 1e-300],
+        [5e299, 5e299, 1e-300],
+        [1e300, 1e300, 1e-300],
+        [2e-300, 0.0, 1e-300],
+    ];
+    let pts: Vec<Vec3> = base.iter().map(|v| Vec3::new(v[0], v[1], v[2])).collect();
+    let h = quickhull(&pts).unwrap();
+    assert_eq!(h.dim, 2);
+    let hv = H {
+        dim: h.dim,
+        v: h.vertices.iter().map(|v| [v.x, v.y, v.z]).collect(),
+        idx: h.input_index.clone(),
+        faces: h.faces.clone(),
+        planes: h
+            .planes
+            .iter()
+            .map(|p| ([p.normal.x, p.normal.y, p.normal.z], p.d))
+            .collect(),
+    };
+    check_hull(&base, &hv, usize::MAX);
+    let mut got = h.input_index.clone();
+    got.sort_unstable();
+    assert_eq!(got, brute_vertices(&base));
+    assert_eq!(h.planes[0].normal, Vec3::new(0.0, 0.0, 1.0));
 }

@@ -77,7 +77,7 @@ pub fn quickhull(points: &[Vec3]) -> Result<Hull, BoundError> {
     if points.is_empty() {
         return Err(BoundError::Empty);
     }
-    if u32::try_from(points.len()).is_err() || points.len() == u32::MAX as usize {
+    if u32::try_from(points.len()).is_err() {
         return Err(BoundError::TooMany { got: points.len() });
     }
     let ctx = Ctx::new(points)?;
@@ -714,26 +714,22 @@ fn flat_hull(ctx: &Ctx, points: &[Vec3], tri: [usize; 3]) -> Result<Hull, BoundE
     let faces: Vec<[u32; 3]> = (1..m.saturating_sub(1) as u32)
         .map(|t| [0, t, t + 1])
         .collect();
-    // Supporting plane from the best-shaped fan triangle (counter-clockwise, so its normal
-    // points to the side the polygon is counter-clockwise from).
-    let v64: Vec<[f64; 3]> = vertices
-        .iter()
-        .map(|v| super::super::to_f64x3(*v))
-        .collect();
-    let mut nrm = [0.0; 3];
-    let mut best = -1.0;
-    for f in &faces {
-        let (a, b, c) = (v64[f[0] as usize], v64[f[1] as usize], v64[f[2] as usize]);
-        let n = unit_cross(sub(b, a), sub(c, a));
-        // Prefer the triangle with the largest area (relative, on rescaled data).
-        let w = norm(cross(sub(b, a), sub(c, a)));
-        if w > best || best < 0.0 {
-            best = w;
-            nrm = n;
-        }
-    }
+    // Supporting plane: the exact normal of the input triangle i0 i1 i2, turned to the side
+    // from which the polygon (counter-clockwise in the projection along +k) is
+    // counter-clockwise, rounded; through i0 up to rounding.
+    let sigma = ctx.orient2(i0, i1, i2, k) as f64;
+    let nrm = ctx
+        .exact_normal(i0 as u32, i1 as u32, i2 as u32)
+        .unwrap_or_else(|| {
+            let p = |i: usize| super::super::to_f64x3(points[i]);
+            unit_cross(sub(p(i1), p(i0)), sub(p(i2), p(i0)))
+        });
+    let nrm = nrm.map(|x| x * sigma);
     let normal = Vec3::new(nrm[0] as Real, nrm[1] as Real, nrm[2] as Real);
-    let d = -(dot(super::super::to_f64x3(normal), v64[0]));
+    let d = -(dot(
+        super::super::to_f64x3(normal),
+        super::super::to_f64x3(points[i0]),
+    ));
     if !(d as Real).is_finite() {
         return Err(BoundError::Overflow {
             precision: precision_name(),
