@@ -17,7 +17,16 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 MESHES = os.environ.get(
     "ISECT_MESHES", os.path.join(HERE, "..", "..", "..", "shared", "data", "meshes")
 )
-DEFAULT = ["stanford-bunny.obj", "horse.ply", "ogre.obj", "igea.ply", "nefertiti.obj", "teapot.obj"]
+DEFAULT = [
+    "cube-grid",
+    "sphere20k",
+    "stanford-bunny.obj",
+    "horse.ply",
+    "ogre.obj",
+    "igea.ply",
+    "nefertiti.obj",
+    "teapot.obj",
+]
 
 
 def load_obj(path):
@@ -57,7 +66,36 @@ def load_ply(path):
     return v[mask]
 
 
+def synthetic(name):
+    """The bench's synthetic sets: `cube-grid` (a cube's surface, 101×101 per face) and
+    `sphere20k` (20,000 f32 points on the unit sphere, same generator as the Rust bench)."""
+    if name == "cube-grid":
+        g = 100
+        pts = []
+        for i in range(g + 1):
+            for j in range(g + 1):
+                a, b = np.float32(i) / np.float32(g), np.float32(j) / np.float32(g)
+                pts += [[0, a, b], [1, a, b], [a, 0, b], [a, 1, b], [a, b, 0], [a, b, 1]]
+        return np.asarray(pts, dtype=np.float32)
+    s, out = 1, []
+    mask = (1 << 64) - 1
+
+    def r():
+        nonlocal s
+        s = (s * 6364136223846793005 + 1442695040888963407) & mask
+        return ((s >> 11) / float(1 << 53)) * 2.0 - 1.0
+
+    while len(out) < 20000:
+        v = [r(), r(), r()]
+        l = (v[0] ** 2 + v[1] ** 2 + v[2] ** 2) ** 0.5
+        if 0.1 < l <= 1.0:
+            out.append([x / l for x in v])
+    return np.asarray(out, dtype=np.float64).astype(np.float32)
+
+
 def load(name):
+    if name in ("cube-grid", "sphere20k"):
+        return synthetic(name)
     path = os.path.join(MESHES, name)
     return load_ply(path) if name.endswith(".ply") else load_obj(path)
 

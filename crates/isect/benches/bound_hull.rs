@@ -30,11 +30,62 @@ fn time_ms<T>(budget: Duration, mut f: impl FnMut() -> T) -> f64 {
     start.elapsed().as_secs_f64() * 1e3 / runs as f64
 }
 
+/// Synthetic worst cases for the exact fallback: a cube's surface on a 100×100 grid per face
+/// (every point exactly on a hull plane) and points on a sphere (every point a vertex).
+fn synthetic(budget: Duration) {
+    let g = 100;
+    let mut cube = Vec::new();
+    for i in 0..=g {
+        for j in 0..=g {
+            let (a, b) = (i as f32 / g as f32, j as f32 / g as f32);
+            for p in [
+                [0.0, a, b],
+                [1.0, a, b],
+                [a, 0.0, b],
+                [a, 1.0, b],
+                [a, b, 0.0],
+                [a, b, 1.0],
+            ] {
+                cube.push(isect::f32::Vec3::new(p[0], p[1], p[2]));
+            }
+        }
+    }
+    let mut s = 1u64;
+    let mut r = || {
+        s = s
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        ((s >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0
+    };
+    let mut sphere = Vec::new();
+    while sphere.len() < 20_000 {
+        let v = [r(), r(), r()];
+        let l = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
+        if l > 0.1 && l <= 1.0 {
+            sphere.push(isect::f32::Vec3::new(
+                (v[0] / l) as f32,
+                (v[1] / l) as f32,
+                (v[2] / l) as f32,
+            ));
+        }
+    }
+    for (label, p) in [("cube-grid", cube), ("sphere20k", sphere)] {
+        let h = isect::f32::bound::hull::quickhull(&p).map(|h| h.vertices.len());
+        println!("# {label}: {} points, hull vertices {h:?}", p.len());
+        let ms = time_ms(budget, || isect::f32::bound::hull::quickhull(black_box(&p)));
+        println!(
+            "TABLE bound_hull quickhull {label:<10} {ms:>9.3} ms {:>8.1} ns/vertex",
+            ms * 1e6 / p.len() as f64
+        );
+    }
+}
+
 fn main() {
+    let budget = Duration::from_millis(1500);
+    synthetic(budget);
     if common_mesh::mesh_dir().is_none() {
         return;
     }
-    let budget = Duration::from_millis(1500);
     for (label, file) in MESHES {
         let Some(mesh) = common_mesh::load(file) else {
             continue;

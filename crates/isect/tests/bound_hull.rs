@@ -946,6 +946,46 @@ macro_rules! hull_tests {
             }
 
             #[test]
+            fn dense_grids() {
+                // Every integer point of [0, 5]³: only the 8 corners are vertices.
+                let mut p = Vec::new();
+                for x in 0..6 {
+                    for y in 0..6 {
+                        for z in 0..6 {
+                            p.push([x as f64, y as f64, z as f64]);
+                        }
+                    }
+                }
+                let (_, h) = hull_checked(&p);
+                assert_eq!(h.input_index.len(), 8);
+                assert_eq!(h.volume(), 125.0);
+                // Only the cube's surface, reversed order, with duplicates.
+                let mut q: Vec<[f64; 3]> = p
+                    .iter()
+                    .rev()
+                    .filter(|v| v.iter().any(|&c| c == 0.0 || c == 5.0))
+                    .copied()
+                    .collect();
+                q.extend_from_slice(&q.clone());
+                let (_, h) = hull_checked(&q);
+                assert_eq!(h.input_index.len(), 8);
+                // An octahedron's faces densely sampled (many points on faces and edges).
+                let mut o = Vec::new();
+                for i in -6i32..=6 {
+                    for j in -6i32..=6 {
+                        let k = 6 - i.abs() - j.abs();
+                        if k >= 0 {
+                            o.push([i as f64, j as f64, k as f64]);
+                            o.push([i as f64, j as f64, -k as f64]);
+                        }
+                    }
+                }
+                let (_, h) = hull_checked(&o);
+                assert_eq!(h.input_index.len(), 6);
+                assert_eq!(h.faces.len(), 8);
+            }
+
+            #[test]
             fn cospherical() {
                 let (_, h) = hull_checked(&lattice_sphere());
                 assert_eq!(h.dim, 3);

@@ -396,6 +396,59 @@ fn exponent(x: f64) -> i32 {
 // ---------------------------------------------------------------------------------------------
 // Exact predicates on the input, scaled by a power of two.
 
+/// Exact sign of `(d − a) · ((b − a) × (c − a))` in 128-bit integers when the twelve
+/// coordinates are integers of at most 40 bits over one common power of two (typical of
+/// `f32` data and of points exactly on a hull plane, where the float filter cannot decide);
+/// `None` otherwise. Differences take 41 bits, the triple products 123, their sum 126: no
+/// overflow.
+fn orient_int(a: [f64; 3], b: [f64; 3], c: [f64; 3], d: [f64; 3]) -> Option<i8> {
+    let xs = [
+        a[0], a[1], a[2], b[0], b[1], b[2], c[0], c[1], c[2], d[0], d[1], d[2],
+    ];
+    let mut m = [0i64; 12];
+    let mut e = [0i32; 12];
+    let (mut lo, mut hi) = (i32::MAX, i32::MIN);
+    for k in 0..12 {
+        let bits = xs[k].to_bits();
+        let be = ((bits >> 52) & 0x7ff) as i32;
+        let frac = (bits & ((1u64 << 52) - 1)) as i64;
+        let (mut mk, mut ek) = if be == 0 {
+            (frac, -1074)
+        } else {
+            (frac | (1i64 << 52), be - 1075)
+        };
+        if mk == 0 {
+            continue;
+        }
+        let tz = mk.trailing_zeros();
+        mk >>= tz;
+        ek += tz as i32;
+        lo = lo.min(ek);
+        hi = hi.max(ek + (64 - mk.leading_zeros() as i32));
+        m[k] = if bits >> 63 == 1 { -mk } else { mk };
+        e[k] = ek;
+    }
+    if lo == i32::MAX {
+        return Some(0);
+    }
+    if hi - lo > 40 {
+        return None;
+    }
+    let mut v = [0i64; 12];
+    for k in 0..12 {
+        if m[k] != 0 {
+            v[k] = m[k] << (e[k] - lo);
+        }
+    }
+    let w = |i: usize, j: usize| (v[i + j] - v[j]) as i128;
+    let (e1x, e1y, e1z) = (w(3, 0), w(3, 1), w(3, 2));
+    let (e2x, e2y, e2z) = (w(6, 0), w(6, 1), w(6, 2));
+    let (wx, wy, wz) = (w(9, 0), w(9, 1), w(9, 2));
+    let det =
+        wx * (e1y * e2z - e1z * e2y) + wy * (e1z * e2x - e1x * e2z) + wz * (e1x * e2y - e1y * e2x);
+    Some(det.signum() as i8)
+}
+
 /// The input in `f64`, scaled by an exact power of two so that every nonzero magnitude lies in
 /// `[1e-45, 1e45]` where possible (orientation signs do not change under positive scaling).
 /// There, the floating-point filter's error bound holds (no overflow, no underflow) and the
@@ -481,7 +534,9 @@ impl Ctx {
     /// the counter-clockwise triangle `a b c`, `-1` inside, `0` coplanar.
     fn orient(&self, a: usize, b: usize, c: usize, d: usize) -> i8 {
         let (a, b, c, d) = (self.p[a], self.p[b], self.p[c], self.p[d]);
-        if self.robust {
+        if let Some(s) = orient_int(a, b, c, d) {
+            s
+        } else if self.robust {
             -crate::exact::orient3d(a, b, c, d)
         } else {
             let q = |v: [f64; 3]| v.map(|x| rational(x).unwrap_or_default());
