@@ -877,6 +877,24 @@ macro_rules! hull_tests {
             }
 
             #[test]
+            fn largest_finite_values() {
+                // Corners of the largest finite cube, and the subnormal scale: a checked hull
+                // or a typed Overflow, never a panic.
+                let (m, t) = (<$real>::MAX as f64, <$real>::from_bits(1) as f64);
+                for (scale, extra) in [(m, 0.0), (m, 0.5 * m), (t, 0.0), (t * 4.0, t)] {
+                    let mut p: Vec<[f64; 3]> = (0..8)
+                        .map(|k| [k & 1, (k >> 1) & 1, (k >> 2) & 1].map(|b| if b == 1 { scale } else { -scale }))
+                        .collect();
+                    p.push([extra, 0.0, extra]);
+                    let pts = conv(&p);
+                    match quickhull(&pts) {
+                        Ok(h) => check_hull(&exact(&pts), &view(&h), usize::MAX),
+                        Err(e) => assert!(matches!(e, BoundError::Overflow { .. }), "{e:?}"),
+                    }
+                }
+            }
+
+            #[test]
             fn single_and_duplicates() {
                 let (_, h) = hull_checked(&[[1.5, -2.0, 3.0]]);
                 assert_eq!((h.dim, h.input_index.clone()), (0, vec![0]));
@@ -1038,13 +1056,24 @@ macro_rules! hull_tests {
                         .collect();
                     let (_, h) = hull_checked(&p);
                     assert_eq!(h.dim, 3);
-                    // The same points on the unit scale give the same vertices.
-                    let unit: Vec<[f64; 3]> = p.iter().map(|v| v.map(|x| x / scale)).collect();
-                    let _ = unit;
                     let c = cube_with_extras();
                     let c: Vec<[f64; 3]> = c.iter().map(|v| v.map(|x| x * scale as f32 as f64)).collect();
                     let (_, h) = hull_checked(&c);
                     assert_eq!(h.input_index.len(), 8);
+                }
+                // Scaling by a power of two is exact, and orientation signs do not change
+                // under it: the same vertices and faces at every scale.
+                let mut s = 13u64;
+                let p: Vec<[f64; 3]> = (0..400)
+                    .map(|_| [lcg(&mut s), lcg(&mut s), lcg(&mut s)].map(|x| (2.0 * x - 1.0) as f32 as f64))
+                    .collect();
+                let (_, unit) = hull_checked(&p);
+                for k in [-90, -66, 66, 90] {
+                    let f = 2f64.powi(k);
+                    let q: Vec<[f64; 3]> = p.iter().map(|v| v.map(|x| x * f)).collect();
+                    let (_, h) = hull_checked(&q);
+                    assert_eq!(h.input_index, unit.input_index);
+                    assert_eq!(h.faces, unit.faces);
                 }
             }
 
