@@ -5,18 +5,15 @@
 //!
 //! Rows: `TABLE bound_obb <method> <mesh> <n> ns/vertex area mean max vol mean max`, then one
 //! `all` row per method over every mesh and orientation (ns/vertex: total time over total
-//! vertices). `DETAIL` rows give the tight boxes' volume, area and time for each mesh as
-//! supplied, for side-by-side checks against other libraries. Until `bound::hull::quickhull` lands, the hull methods run on a test-only hull
-//! (computed once per mesh, outside the timing) and their rows say `hull excluded`.
+//! vertices); the hull methods' times include `bound::hull::quickhull`. Flat meshes' volume
+//! ratios are `n/a`. `DETAIL` rows give the tight boxes' volume, area and time for each mesh
+//! as supplied, for side-by-side checks against other libraries.
 
-#[path = "../tests/support/obb_hull.rs"]
-mod obb_hull;
 #[path = "../tests/support/obj_points.rs"]
 mod obj_points;
 
-use isect::f32::bound::hull::{quickhull, Hull};
-use isect::f32::bound::obb::{self, ObbCriterion};
-use isect::f32::geom::{Obb, Plane};
+use isect::f32::bound::obb;
+use isect::f32::geom::Obb;
 use isect::f32::Vec3;
 use rand::{Rng, SeedableRng};
 use std::hint::black_box;
@@ -72,39 +69,6 @@ fn apply(r: &[[f64; 3]; 3], p: [f64; 3]) -> Vec3 {
     Vec3::new(f(0) as f32, f(1) as f32, f(2) as f32)
 }
 
-/// The twin's hull from the test-only hull's indices (valid for any rotation of the points).
-fn hull_from(th: &obb_hull::TestHull, pts: &[Vec3]) -> Hull {
-    let vertices: Vec<Vec3> = th.vertices.iter().map(|&i| pts[i]).collect();
-    let planes = th
-        .faces
-        .iter()
-        .filter_map(|f| {
-            let (a, b, c) = (
-                vertices[f[0] as usize],
-                vertices[f[1] as usize],
-                vertices[f[2] as usize],
-            );
-            Plane::from_point_normal(a, (b - a).cross(c - a)).ok()
-        })
-        .collect();
-    Hull {
-        dim: th.dim,
-        vertices,
-        input_index: th.vertices.iter().map(|&i| i as u32).collect(),
-        faces: th.faces.clone(),
-        planes,
-    }
-}
-
-fn quickhull_available() -> bool {
-    let pts = [Vec3::ZERO, Vec3::X, Vec3::Y, Vec3::Z];
-    let prev = std::panic::take_hook();
-    std::panic::set_hook(Box::new(|_| {}));
-    let ok = std::panic::catch_unwind(|| quickhull(&pts).is_ok()).unwrap_or(false);
-    std::panic::set_hook(prev);
-    ok
-}
-
 fn area(b: &Obb) -> f64 {
     let h = [b.half.x as f64, b.half.y as f64, b.half.z as f64];
     8.0 * (h[0] * h[1] + h[1] * h[2] + h[2] * h[0])
@@ -114,18 +78,15 @@ fn volume(b: &Obb) -> f64 {
     8.0 * b.half.x as f64 * b.half.y as f64 * b.half.z as f64
 }
 
-fn run(method: &str, pts: &[Vec3], hull: Option<&Hull>) -> Obb {
-    let r = match (method, hull) {
-        ("pca", _) => obb::pca(pts),
-        ("dito14", _) => obb::dito14(pts),
-        ("dito26", _) => obb::dito26(pts),
-        ("fast", _) => obb::fast(pts),
-        ("pca_hull", None) => obb::pca_hull(pts),
-        ("pca_hull", Some(h)) => obb::pca_hull_of(pts, h),
-        ("tight", None) => obb::tight(pts),
-        ("tight", Some(h)) => obb::tight_of(pts, h, ObbCriterion::Volume),
-        ("tight_area", None) => obb::tight_area(pts),
-        ("tight_area", Some(h)) => obb::tight_of(pts, h, ObbCriterion::Area),
+fn run(method: &str, pts: &[Vec3]) -> Obb {
+    let r = match method {
+        "pca" => obb::pca(pts),
+        "dito14" => obb::dito14(pts),
+        "dito26" => obb::dito26(pts),
+        "fast" => obb::fast(pts),
+        "pca_hull" => obb::pca_hull(pts),
+        "tight" => obb::tight(pts),
+        "tight_area" => obb::tight_area(pts),
         _ => unreachable!(),
     };
     r.expect("obb")
@@ -169,10 +130,6 @@ fn main() {
     if files.is_empty() {
         return;
     }
-    let real_hull = quickhull_available();
-    if !real_hull {
-        println!("note: bound::hull::quickhull not available yet; pca_hull/tight use the test-only hull (hull time excluded)");
-    }
     let rots = rotations();
     let mut total: Vec<Acc> = vec![Acc::default(); METHODS.len()];
     for path in files {
@@ -187,28 +144,14 @@ fn main() {
         // A flat mesh's boxes have volume zero as supplied and rounding-noise thickness when
         // rotated: volume ratios mean nothing there.
         let flat = base.iter().all(|p| p[2] == 0.0);
-        let th = if real_hull {
-            None
-        } else {
-            let c = cpu_time::ProcessTime::now();
-            let h = obb_hull::hull(&base);
-            println!(
-                "note: {name}: test hull of {} vertices, {} faces in {:.1} ms",
-                h.vertices.len(),
-                h.faces.len(),
-                c.elapsed().as_secs_f64() * 1e3
-            );
-            Some(h)
-        };
         let mut acc: Vec<Acc> = vec![Acc::default(); METHODS.len()];
         for r in &rots {
             let pts: Vec<Vec3> = base.iter().map(|&p| apply(r, p)).collect();
-            let hull = th.as_ref().map(|t| hull_from(t, &pts));
             let mut boxes = Vec::new();
             for (mi, m) in METHODS.iter().enumerate() {
                 let heavy = matches!(*m, "tight" | "tight_area" | "pca_hull");
                 let budget = if heavy { 0.0 } else { 0.003 };
-                let (secs, b) = time(budget, || run(m, &pts, hull.as_ref()));
+                let (secs, b) = time(budget, || run(m, &pts));
                 acc[mi].ns.push(secs * 1e9 / n as f64);
                 acc[mi].secs += secs;
                 acc[mi].verts += n as f64;
@@ -246,13 +189,8 @@ fn main() {
             } else {
                 format!("vol {vm:.4} {vx:.4}")
             };
-            let note = if th.is_some() && matches!(*m, "tight" | "tight_area" | "pca_hull") {
-                "  hull excluded"
-            } else {
-                ""
-            };
             println!(
-                "TABLE bound_obb {m:<10} {name:<14} n={n:<7} {:>9.2} ns/vertex  area {am:.4} {ax:.4}  {vol}{note}",
+                "TABLE bound_obb {m:<10} {name:<14} n={n:<7} {:>9.2} ns/vertex  area {am:.4} {ax:.4}  {vol}",
                 a.secs * 1e9 / a.verts
             );
             let t = &mut total[mi];

@@ -10,11 +10,8 @@
 //! - Degenerate sets: one point, duplicates, collinear, flat (zero half-extent along the
 //!   normal), huge and tiny magnitudes, empty, non-finite.
 //!
-//! Until `bound::hull::quickhull` lands, the hull methods run through their `*_of` forms on a
-//! test-only hull (`support/obb_hull.rs`); the tests of `pca_hull`/`tight`/`tight_area`
-//! themselves print a skip line until then.
-#[path = "support/obb_hull.rs"]
-mod obb_hull;
+//! The hull methods get their hull from `bound::hull::quickhull` (through their `*_of` forms,
+//! so one hull serves both tight boxes), and are also tested through the plain functions.
 #[path = "support/obj_points.rs"]
 mod obj_points;
 mod support;
@@ -49,12 +46,11 @@ fn within(p: [f64; 3], c: [f64; 3], a: [f64; 3], h: f64) -> bool {
 macro_rules! twin {
     ($m:ident, $T:ident) => {
         mod $m {
-            use super::obb_hull;
             use super::obj_points;
             use super::within;
             use isect::$T::bound::hull::{quickhull, Hull};
             use isect::$T::bound::obb::{self, ObbCriterion, ObbMethod};
-            use isect::$T::geom::{Obb, Plane};
+            use isect::$T::geom::Obb;
             use isect::$T::{Real, Vec3};
             use isect::BoundError;
             use proptest::prelude::*;
@@ -69,42 +65,9 @@ macro_rules! twin {
                 [p.x as f64, p.y as f64, p.z as f64]
             }
 
-            fn quickhull_available() -> bool {
-                let p = [Vec3::ZERO, Vec3::X, Vec3::Y, Vec3::Z];
-                let prev = std::panic::take_hook();
-                std::panic::set_hook(Box::new(|_| {}));
-                let ok = std::panic::catch_unwind(|| quickhull(&p).is_ok()).unwrap_or(false);
-                std::panic::set_hook(prev);
-                ok
-            }
-
-            /// The hull the tight and PCA-hull methods get: the library's once it lands,
-            /// the test-only one until then.
+            /// The hull the tight and PCA-hull methods get.
             fn hull_of(p: &[Vec3]) -> Hull {
-                if quickhull_available() {
-                    return quickhull(p).unwrap();
-                }
-                let th = obb_hull::hull(&p.iter().map(|&x| f(x)).collect::<Vec<_>>());
-                let vertices: Vec<Vec3> = th.vertices.iter().map(|&i| p[i]).collect();
-                let planes = th
-                    .faces
-                    .iter()
-                    .filter_map(|t| {
-                        let (a, b, c) = (
-                            vertices[t[0] as usize],
-                            vertices[t[1] as usize],
-                            vertices[t[2] as usize],
-                        );
-                        Plane::from_point_normal(a, (b - a).cross(c - a)).ok()
-                    })
-                    .collect();
-                Hull {
-                    dim: th.dim,
-                    vertices,
-                    input_index: th.vertices.iter().map(|&i| i as u32).collect(),
-                    faces: th.faces.clone(),
-                    planes,
-                }
+                quickhull(p).unwrap()
             }
 
             /// Every method's box (hull methods through their `*_of` forms).
@@ -231,10 +194,6 @@ macro_rules! twin {
             #[test]
             fn errors() {
                 for m in ObbMethod::ALL {
-                    if matches!(m, ObbMethod::PcaHull | ObbMethod::Tight) && !quickhull_available()
-                    {
-                        continue;
-                    }
                     assert_eq!(obb::obb(&[], m), Err(BoundError::Empty), "{m:?}");
                     let p = [Vec3::ZERO, Vec3::new(1.0, Real::NAN, 0.0), Vec3::ONE];
                     assert_eq!(
@@ -249,6 +208,9 @@ macro_rules! twin {
                         "{m:?}"
                     );
                 }
+                assert_eq!(obb::tight_area(&[]), Err(BoundError::Empty));
+                let p = [Vec3::ONE, Vec3::ZERO, Vec3::new(Real::NAN, 0.0, 0.0)];
+                assert_eq!(obb::tight_area(&p), Err(BoundError::NonFinite { index: 2 }));
                 let h = hull_of(&[Vec3::ZERO]);
                 for crit in [ObbCriterion::Volume, ObbCriterion::Area] {
                     assert_eq!(obb::tight_of(&[], &h, crit), Err(BoundError::Empty));
@@ -291,10 +253,6 @@ macro_rules! twin {
 
             #[test]
             fn hull_methods_through_quickhull() {
-                if !quickhull_available() {
-                    println!("skip: bound::hull::quickhull not implemented yet");
-                    return;
-                }
                 let mut s = 7u64;
                 let a: Vec<[f64; 3]> = (0..300)
                     .map(|_| [lcg(&mut s) * 3.0, lcg(&mut s), lcg(&mut s) * 0.5])
