@@ -2105,13 +2105,20 @@ fn tight_axes(hv: &[DVec3], hull: &Hull, crit: ObbCriterion) -> [DVec3; 3] {
         Some(t) => Shape::Hull(t),
         None => Shape::Points(&small),
     };
+    // Two bounds: a cheap one for every normal (the subset's projected area, from its faces'
+    // area vectors, times its extent along the normal: a rectangle around a projection has at
+    // least its area, and sides summing to at least twice the root of it), and the subset's
+    // best rectangle only for the normals the cheap one cannot rule out.
+    let map = |j: usize| small_idx.get(j).copied().unwrap_or(0) as u32;
     let mut lb: Vec<(Score, usize, [u32; 2])> = normals
         .iter()
         .enumerate()
-        .map(|(i, &(n, _))| {
-            let (l, hw, hu) = lower_bound(small_shape, &frame(n), crit, &mut sc);
-            let map = |j: usize| small_idx.get(j).copied().unwrap_or(0) as u32;
-            (l, i, [map(hw), map(hu)])
+        .map(|(i, &(n, _))| match &small_topo {
+            Some(t) => (area_bound(t, n, crit), i, [u32::MAX; 2]),
+            None => {
+                let (l, hw, hu) = lower_bound(small_shape, &frame(n), crit, &mut sc);
+                (l, i, [map(hw), map(hu)])
+            }
         })
         .collect();
     lb.sort_unstable_by(|a, b| a.0 .0.total_cmp(&b.0 .0).then(a.0 .1.total_cmp(&b.0 .1)));
@@ -2120,13 +2127,22 @@ fn tight_axes(hv: &[DVec3], hull: &Hull, crit: ObbCriterion) -> [DVec3; 3] {
         if !less(l, bound) {
             break;
         }
+        let ax = frame(normals[i].0);
+        let hints = if hints[0] == u32::MAX {
+            let (l1, hw, hu) = lower_bound(small_shape, &ax, crit, &mut sc);
+            if !less(l1, bound) {
+                continue;
+            }
+            [map(hw), map(hu)]
+        } else {
+            hints
+        };
         // Start the support ascents near the answers: the subset's extremes, and the face
         // itself for the lower end.
         sc.hint = hints[0] as usize;
         sc.hint_u = hints[1] as usize;
         sc.hint2 = normals[i].1 as usize;
-        let Some((s, a)) = rotate_about_below(shape, &frame(normals[i].0), 0, crit, &mut sc, bound)
-        else {
+        let Some((s, a)) = rotate_about_below(shape, &ax, 0, crit, &mut sc, bound) else {
             continue;
         };
         push_top(&mut top, s, a);
@@ -2141,6 +2157,28 @@ fn tight_axes(hv: &[DVec3], hull: &Hull, crit: ObbCriterion) -> [DVec3; 3] {
         consider(score_axes(hv, &r.1, crit), r.1, &mut best);
     }
     best.1
+}
+
+/// A cheap lower bound on the best box about the unit `n` for any superset of the polytope's
+/// vertices: its projected area `A` (a quarter of `Σ |n·N_f|` over the faces' doubled-area
+/// normals) and its extent `h` along `n` give `ab ≥ A` and `a + b ≥ 2√A`.
+fn area_bound(t: &Topo, n: DVec3, crit: ObbCriterion) -> Score {
+    let a = 0.25 * t.fnorm.iter().map(|f| f.dot(n).abs()).sum::<f64>();
+    let (lo, hi) =
+        t.v.iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), p| {
+                let s = p.dot(n);
+                (l.min(s), h.max(s))
+            });
+    let h = (hi - lo).max(0.0);
+    // Shrink by a few ulps so rounding in the sums cannot lift the bound above the truth.
+    let a = (a * (1.0 - 1e-12)).max(0.0);
+    let v = h * a;
+    let half_area = a + 2.0 * h * a.sqrt();
+    match crit {
+        ObbCriterion::Volume => (v, half_area),
+        ObbCriterion::Area => (half_area, v),
+    }
 }
 
 /// A lower bound on the best box about `axes[0]` for any superset of the shape's vertices:
