@@ -894,6 +894,155 @@ macro_rules! batch_tests {
                 }
             }
 
+            // ---------- row drivers ----------
+
+            /// Boxes as the flat `(N, 3)` rows of their min and max corners.
+            fn rows_of(boxes: &[Aabb]) -> (Vec<Real>, Vec<Real>) {
+                let mn = boxes.iter().flat_map(|b| b.min.to_array()).collect();
+                let mx = boxes.iter().flat_map(|b| b.max.to_array()).collect();
+                (mn, mx)
+            }
+
+            /// Valid in the sense of `Aabb::new` (the row drivers' flag).
+            fn valid(b: &Aabb) -> bool {
+                Aabb::new(b.min, b.max).is_ok()
+            }
+
+            /// Every row driver on every backend (and the default forms) against the scalar
+            /// formula and the query functions, bit for bit, with the validity flag.
+            fn check_rows(ray: &Ray, a: &Aabb, aa: &[Aabb], b: &[Aabb]) {
+                use isect::$twin::query::{aabb_aabb as qa, ray_box as qr};
+                let n = b.len();
+                let (amn, amx) = rows_of(aa);
+                let (bmn, bmx) = rows_of(b);
+                let all_valid = aa.iter().chain(b).all(valid);
+                let b_valid = b.iter().all(valid);
+                let mut backs = batch::available_backends();
+                backs.push(Backend::Avx512); // resolves to Scalar where unavailable
+                for back in backs {
+                    let mut out = vec![true; n];
+                    let ok = aabb_aabb_pairs_rows_with(back, &amn, &amx, &bmn, &bmx, &mut out).unwrap();
+                    assert_eq!(ok, all_valid, "{back:?} pairs validity");
+                    for k in 0..n {
+                        assert_eq!(out[k], scalar::aabb_aabb(&aa[k], &b[k]), "{back:?} pair {k}");
+                        assert_eq!(out[k], qa::overlap(&aa[k], &b[k]), "{back:?} pair {k}");
+                    }
+                    let mut out = vec![true; n];
+                    let ok = aabb_aabb_rows_with(back, a, &bmn, &bmx, &mut out).unwrap();
+                    assert_eq!(ok, b_valid, "{back:?} one-vs-many validity");
+                    for k in 0..n {
+                        assert_eq!(out[k], scalar::aabb_aabb(a, &b[k]), "{back:?} box {k}");
+                        assert_eq!(out[k], qa::overlap(a, &b[k]), "{back:?} box {k}");
+                    }
+                    let (mut hit, mut t) = (vec![true; n], vec![-1.0; n]);
+                    let ok = ray_aabb_rows_with(back, ray, &bmn, &bmx, &mut hit, &mut t).unwrap();
+                    assert_eq!(ok, b_valid, "{back:?} ray validity");
+                    for k in 0..n {
+                        let want = scalar::ray_aabb(ray, &b[k]);
+                        assert_eq!(hit[k], want.is_some(), "{back:?} ray box {k} {:?}", b[k]);
+                        assert!(same(t[k], want.map_or(INF, |h| h.t)), "{back:?} ray box {k}: t {}", t[k]);
+                        // The scalar query's slab rule gives the same answer on finite input.
+                        if valid(&b[k]) && ray.origin.is_finite() && ray.dir.is_finite() {
+                            let q = qr::slabs(ray, &b[k]);
+                            assert_eq!(q.map(|h| h.t.to_bits()), want.map(|h| h.t.to_bits()), "ray box {k}");
+                        }
+                    }
+                }
+                let mut out = vec![false; n];
+                assert_eq!(aabb_aabb_pairs_rows(&amn, &amx, &bmn, &bmx, &mut out).unwrap(), all_valid);
+                assert_eq!(aabb_aabb_rows(a, &bmn, &bmx, &mut out).unwrap(), b_valid);
+                let (mut hit, mut t) = (vec![false; n], vec![0.0; n]);
+                assert_eq!(ray_aabb_rows(ray, &bmn, &bmx, &mut hit, &mut t).unwrap(), b_valid);
+            }
+
+            proptest! {
+                #![proptest_config(ProptestConfig::with_cases(16))]
+
+                #[test]
+                fn row_drivers_match_formula_and_query(
+                    r in prop_oneof![grid_ray(), any_ray()],
+                    a in any_box(),
+                    bs in prop::collection::vec(any_box(), 100),
+                    as_ in prop::collection::vec(any_box(), 100),
+                ) {
+                    let ray = ray_of(&r);
+                    let a = box_of(&a);
+                    let b: Vec<Aabb> = bs.iter().map(box_of).collect();
+                    let aa: Vec<Aabb> = as_.iter().map(box_of).collect();
+                    for &n in &LENGTHS[..LENGTHS.len() - 1] {
+                        check_rows(&ray, &a, &aa[..n.min(100)], &b[..n.min(100)]);
+                    }
+                    // Rays aimed at a box of the list hit often.
+                    let hit_ray = aimed(&r, f64x3((b[7].min + b[7].max) * 0.5));
+                    check_rows(&hit_ray, &a, &aa, &b);
+                }
+            }
+
+            #[test]
+            fn row_drivers_hostile_boxes_and_rays() {
+                let boxes = hostile_boxes();
+                for (k, ray) in hostile_rays().iter().enumerate() {
+                    for n in [1, 7, 16, 17, 33] {
+                        let b: Vec<Aabb> = (0..n).map(|i| boxes[(i + k) % boxes.len()]).collect();
+                        let aa: Vec<Aabb> = (0..n).map(|i| boxes[(3 * i + k + 1) % boxes.len()]).collect();
+                        check_rows(ray, &boxes[k % boxes.len()], &aa, &b);
+                    }
+                }
+                // One invalid box anywhere (also in the tail) clears the flag.
+                let good = Aabb { min: Vec3::splat(-1.0), max: Vec3::ONE };
+                for n in [1, 5, 8, 16, 19, 40] {
+                    for bad_at in [0, n / 2, n - 1] {
+                        for bad in [
+                            Aabb { min: Vec3::new(NAN, 0.0, 0.0), max: Vec3::ONE },
+                            Aabb { min: Vec3::ZERO, max: Vec3::new(1.0, INF, 1.0) },
+                            Aabb { min: Vec3::new(0.0, 0.0, -INF), max: Vec3::ONE },
+                            Aabb { min: Vec3::new(0.0, 2.0, 0.0), max: Vec3::ONE },
+                        ] {
+                            let mut b = vec![good; n];
+                            b[bad_at] = bad;
+                            let (mn, mx) = rows_of(&b);
+                            for back in Backend::ALL {
+                                let mut out = vec![false; n];
+                                assert!(!aabb_aabb_rows_with(back, &good, &mn, &mx, &mut out).unwrap());
+                                let (gmn, gmx) = rows_of(&vec![good; n]);
+                                assert!(!aabb_aabb_pairs_rows_with(back, &gmn, &gmx, &mn, &mx, &mut out).unwrap());
+                                assert!(!aabb_aabb_pairs_rows_with(back, &mn, &mx, &gmn, &gmx, &mut out).unwrap());
+                                assert!(aabb_aabb_pairs_rows_with(back, &gmn, &gmx, &gmn, &gmx, &mut out).unwrap());
+                                let ray = Ray::new(Vec3::splat(-5.0), Vec3::ONE).unwrap();
+                                let (mut h, mut t) = (vec![false; n], vec![0.0; n]);
+                                assert!(!ray_aabb_rows_with(back, &ray, &mn, &mx, &mut h, &mut t).unwrap());
+                                assert!(h.iter().enumerate().all(|(i, &x)| x || i == bad_at));
+                            }
+                        }
+                    }
+                }
+            }
+
+            #[test]
+            fn row_drivers_reject_length_mismatch() {
+                let ray = Ray::new(Vec3::ZERO, Vec3::X).unwrap();
+                let a = Aabb { min: Vec3::splat(-1.0), max: Vec3::ONE };
+                let r15 = vec![0.0; 15];
+                let r14 = vec![0.0; 14];
+                for back in Backend::ALL {
+                    let mut o = vec![true; 5];
+                    let e = aabb_aabb_pairs_rows_with(back, &r15, &r15, &r14, &r15, &mut o).unwrap_err();
+                    assert_eq!(e, BatchError::LengthMismatch { what: "b_min", expected: 15, got: 14 });
+                    assert!(o.iter().all(|&x| x), "wrote on error");
+                    let e = aabb_aabb_rows_with(back, &a, &r15, &r14, &mut o).unwrap_err();
+                    assert_eq!(e, BatchError::LengthMismatch { what: "b_max", expected: 15, got: 14 });
+                    let (mut h, mut t) = (vec![true; 5], vec![7.0; 4]);
+                    let e = ray_aabb_rows_with(back, &ray, &r15, &r15, &mut h, &mut t).unwrap_err();
+                    assert_eq!(e, BatchError::LengthMismatch { what: "out_t", expected: 5, got: 4 });
+                    let mut t5 = vec![7.0; 5];
+                    let e = ray_aabb_rows_with(back, &ray, &r14, &r15, &mut h, &mut t5).unwrap_err();
+                    assert_eq!(e, BatchError::LengthMismatch { what: "box_min", expected: 15, got: 14 });
+                    assert!(h.iter().all(|&x| x) && t5.iter().all(|&x| x == 7.0), "wrote on error");
+                    let mut none: Vec<bool> = vec![];
+                    assert!(aabb_aabb_pairs_rows_with(back, &[], &[], &[], &[], &mut none).unwrap());
+                }
+            }
+
             #[test]
             fn drivers_reject_length_mismatch() {
                 let ray = Ray::new(Vec3::ZERO, Vec3::X).unwrap();

@@ -12,6 +12,7 @@
 use super::super::geom::{Aabb, Ray, Sphere, Triangle};
 use super::super::{Real, Vec3};
 use super::lanes::{AabbLanes, SphereLanes, TriangleHitLanes, TriangleLanes};
+use super::scalar::{aabb_aabb_raw, box_valid, ray_aabb_raw, row3};
 use super::simd::Simd;
 use super::wide;
 
@@ -411,4 +412,121 @@ pub(super) fn aabb_aabb_pairs_many<S: Simd<E = Real>, const W: usize>(
         );
         unpack(m, oc.into_remainder());
     }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Row drivers: flat `(N, 3)` coordinate rows read in place (no gather into structs), one
+// register of rows transposed to lanes by `Simd::load_rows3`, the answers written straight
+// into the output slices, and the validity of every box folded into one flag.
+
+/// Every lane set in a mask of `S::LANES` lanes.
+#[inline(always)]
+fn full<S: Simd>() -> u32 {
+    if S::LANES >= 32 {
+        u32::MAX
+    } else {
+        (1u32 << S::LANES) - 1
+    }
+}
+
+/// Box/box pairs from rows; returns whether every box is valid. Lengths are checked by the
+/// caller (`3 · out.len()` for each row slice).
+#[inline(always)]
+pub(super) fn aabb_aabb_pairs_rows<S: Simd<E = Real>>(
+    s: S,
+    a_min: &[Real],
+    a_max: &[Real],
+    b_min: &[Real],
+    b_max: &[Real],
+    out: &mut [bool],
+) -> bool {
+    let w = S::LANES;
+    let mut valid = s.all();
+    let mut oc = out.chunks_exact_mut(w);
+    let mut row = 0;
+    for o in &mut oc {
+        let (amn, amx) = (s.load_rows3(a_min, row), s.load_rows3(a_max, row));
+        let (bmn, bmx) = (s.load_rows3(b_min, row), s.load_rows3(b_max, row));
+        let v = s.and(
+            wide::box_valid_v(s, amn, amx),
+            wide::box_valid_v(s, bmn, bmx),
+        );
+        valid = s.and(valid, v);
+        unpack(s.bits(wide::aabb_aabb_v(s, amn, amx, bmn, bmx)), o);
+        row += w;
+    }
+    let mut ok = s.bits(valid) == full::<S>();
+    for (k, o) in oc.into_remainder().iter_mut().enumerate() {
+        let r = row + k;
+        let (amn, amx) = (row3(a_min, r), row3(a_max, r));
+        let (bmn, bmx) = (row3(b_min, r), row3(b_max, r));
+        *o = aabb_aabb_raw(amn, amx, bmn, bmx);
+        ok &= box_valid(amn, amx) & box_valid(bmn, bmx);
+    }
+    ok
+}
+
+/// One box against boxes from rows; returns whether every row box is valid.
+#[inline(always)]
+pub(super) fn aabb_aabb_rows<S: Simd<E = Real>>(
+    s: S,
+    a: &Aabb,
+    b_min: &[Real],
+    b_max: &[Real],
+    out: &mut [bool],
+) -> bool {
+    let w = S::LANES;
+    let (amin, amax) = (a.min.to_array(), a.max.to_array());
+    let amn = amin.map(|x| s.splat(x));
+    let amx = amax.map(|x| s.splat(x));
+    let mut valid = s.all();
+    let mut oc = out.chunks_exact_mut(w);
+    let mut row = 0;
+    for o in &mut oc {
+        let (bmn, bmx) = (s.load_rows3(b_min, row), s.load_rows3(b_max, row));
+        valid = s.and(valid, wide::box_valid_v(s, bmn, bmx));
+        unpack(s.bits(wide::aabb_aabb_v(s, amn, amx, bmn, bmx)), o);
+        row += w;
+    }
+    let mut ok = s.bits(valid) == full::<S>();
+    for (k, o) in oc.into_remainder().iter_mut().enumerate() {
+        let (bmn, bmx) = (row3(b_min, row + k), row3(b_max, row + k));
+        *o = aabb_aabb_raw(amin, amax, bmn, bmx);
+        ok &= box_valid(bmn, bmx);
+    }
+    ok
+}
+
+/// One ray against boxes from rows; returns whether every box is valid.
+#[inline(always)]
+pub(super) fn ray_aabb_rows<S: Simd<E = Real>>(
+    s: S,
+    ray: &Ray,
+    box_min: &[Real],
+    box_max: &[Real],
+    hit: &mut [bool],
+    t: &mut [Real],
+) -> bool {
+    let w = S::LANES;
+    let sr = wide::SlabRay::new(s, ray);
+    let mut valid = s.all();
+    let mut hc = hit.chunks_exact_mut(w);
+    let mut tc = t.chunks_exact_mut(w);
+    let mut row = 0;
+    for (h, tt) in (&mut hc).zip(&mut tc) {
+        let (mn, mx) = (s.load_rows3(box_min, row), s.load_rows3(box_max, row));
+        valid = s.and(valid, wide::box_valid_v(s, mn, mx));
+        let (m, tv) = sr.test(s, mn, mx);
+        s.store(tt, 0, tv);
+        unpack(s.bits(m), h);
+        row += w;
+    }
+    let mut ok = s.bits(valid) == full::<S>();
+    let rest = hc.into_remainder().iter_mut().zip(tc.into_remainder());
+    for (k, (h, tt)) in rest.enumerate() {
+        let (mn, mx) = (row3(box_min, row + k), row3(box_max, row + k));
+        (*h, *tt) = ray_aabb_raw(ray, mn, mx);
+        ok &= box_valid(mn, mx);
+    }
+    ok
 }

@@ -4,7 +4,9 @@
 use super::super::geom::{Aabb, Ray, Sphere, Triangle};
 use super::super::Real;
 use super::lanes::{lane3, AabbLanes, SphereLanes, TriangleHitLanes, TriangleLanes, WidthCheck};
-use super::scalar::{aabb_aabb_raw, ray_aabb_raw, ray_triangle_raw, sphere_aabb_raw};
+use super::scalar::{
+    aabb_aabb_raw, box_valid, ray_aabb_raw, ray_triangle_raw, row3, sphere_aabb_raw,
+};
 
 pub(super) fn ray_aabb<const W: usize>(ray: &Ray, b: &AabbLanes<W>, t_out: &mut [Real; W]) -> u32 {
     #[allow(clippy::let_unit_value)]
@@ -171,4 +173,50 @@ pub(super) fn aabb_aabb_pairs_many(a: &[Aabb], b: &[Aabb], out: &mut [bool]) {
             b.max.to_array(),
         );
     }
+}
+
+// Row drivers of the `Scalar` backend: row by row. Lengths are checked by the caller.
+
+pub(super) fn aabb_aabb_pairs_rows(
+    a_min: &[Real],
+    a_max: &[Real],
+    b_min: &[Real],
+    b_max: &[Real],
+    out: &mut [bool],
+) -> bool {
+    let mut ok = true;
+    for (r, o) in out.iter_mut().enumerate() {
+        let (amn, amx) = (row3(a_min, r), row3(a_max, r));
+        let (bmn, bmx) = (row3(b_min, r), row3(b_max, r));
+        *o = aabb_aabb_raw(amn, amx, bmn, bmx);
+        ok &= box_valid(amn, amx) & box_valid(bmn, bmx);
+    }
+    ok
+}
+
+pub(super) fn aabb_aabb_rows(a: &Aabb, b_min: &[Real], b_max: &[Real], out: &mut [bool]) -> bool {
+    let (amin, amax) = (a.min.to_array(), a.max.to_array());
+    let mut ok = true;
+    for (r, o) in out.iter_mut().enumerate() {
+        let (bmn, bmx) = (row3(b_min, r), row3(b_max, r));
+        *o = aabb_aabb_raw(amin, amax, bmn, bmx);
+        ok &= box_valid(bmn, bmx);
+    }
+    ok
+}
+
+pub(super) fn ray_aabb_rows(
+    ray: &Ray,
+    box_min: &[Real],
+    box_max: &[Real],
+    hit: &mut [bool],
+    t: &mut [Real],
+) -> bool {
+    let mut ok = true;
+    for (r, (h, t)) in hit.iter_mut().zip(t.iter_mut()).enumerate() {
+        let (mn, mx) = (row3(box_min, r), row3(box_max, r));
+        (*h, *t) = ray_aabb_raw(ray, mn, mx);
+        ok &= box_valid(mn, mx);
+    }
+    ok
 }

@@ -45,6 +45,16 @@
 //! to the [`scalar`] formula; they return [`BatchError::LengthMismatch`] (and write
 //! nothing) when the slices' lengths differ. Outputs of missed elements are `t = +∞`,
 //! `u = v = 0`.
+//!
+//! # Row drivers
+//! [`aabb_aabb_pairs_rows`], [`aabb_aabb_rows`] and [`ray_aabb_rows`] take the boxes as flat
+//! coordinate rows (`min[3k .. 3k + 3]`, `max[3k .. 3k + 3]`: C-contiguous `(N, 3)` arrays,
+//! as NumPy holds them) and read them in place, one register of rows transposed into lanes
+//! at a time (`Simd::load_rows3`: two-source permutes on AVX-512, shuffles on AVX2 for
+//! `f32`, the hardware gather for `f64`). The answers are those of the [`scalar`] formula,
+//! bit for bit, written straight into the outputs, and each returns whether every box was
+//! valid in the sense of [`Aabb::new`] (finite, `min ≤ max`), so a caller that must reject
+//! bad input needs no second pass over it.
 
 use super::geom::{Aabb, Ray, Sphere, Triangle};
 use super::Real;
@@ -536,4 +546,136 @@ pub fn aabb_aabb_pairs_many_with(
     check_len("out", a.len(), out.len())?;
     dispatch!(backend, aabb_aabb_pairs_many(a, b, out));
     Ok(())
+}
+
+// ---------------------------------------------------------------------------------------------
+// Row drivers: boxes as flat coordinate rows.
+
+/// Checks that a row slice holds `3 · n` values.
+#[inline]
+fn check_rows(what: &'static str, n: usize, got: usize) -> Result<(), BatchError> {
+    check_len(what, n.saturating_mul(3), got)
+}
+
+/// Pairwise box/box on boxes given as flat coordinate rows (RTR4 §22.13.3): box `k` of `a`
+/// is `a_min[3k .. 3k + 3]`, `a_max[3k .. 3k + 3]` (the layout of C-contiguous `(N, 3)`
+/// arrays, as NumPy holds them), likewise `b`; `out[k]` is [`scalar::aabb_aabb`] of the two,
+/// on the best backend. The rows are read in place and transposed in registers, with no
+/// copy into [`Aabb`] values.
+///
+/// Returns `Ok(true)` when every box of both sides is a valid box in the sense of
+/// [`Aabb::new`] (every coordinate finite, `min ≤ max` on every axis), `Ok(false)` when some
+/// is not; the answers are written either way, by the scalar formula (a NaN coordinate
+/// misses, an inverted box overlaps nothing it does not straddle). Errors with
+/// [`BatchError::LengthMismatch`], writing nothing, unless each of the four row slices holds
+/// `3 · out.len()` values (`expected` is then `3 · out.len()`).
+///
+/// Exact decision (comparisons only); bit-identical to [`scalar::aabb_aabb`] on every
+/// backend.
+pub fn aabb_aabb_pairs_rows(
+    a_min: &[Real],
+    a_max: &[Real],
+    b_min: &[Real],
+    b_max: &[Real],
+    out: &mut [bool],
+) -> Result<bool, BatchError> {
+    aabb_aabb_pairs_rows_with(best_backend(), a_min, a_max, b_min, b_max, out)
+}
+
+/// [`aabb_aabb_pairs_rows`] on a chosen backend (an unavailable one runs `Scalar`).
+///
+/// Same errors, answers and validity flag as [`aabb_aabb_pairs_rows`] (RTR4 §22.13.3).
+pub fn aabb_aabb_pairs_rows_with(
+    backend: Backend,
+    a_min: &[Real],
+    a_max: &[Real],
+    b_min: &[Real],
+    b_max: &[Real],
+    out: &mut [bool],
+) -> Result<bool, BatchError> {
+    let n = out.len();
+    check_rows("a_min", n, a_min.len())?;
+    check_rows("a_max", n, a_max.len())?;
+    check_rows("b_min", n, b_min.len())?;
+    check_rows("b_max", n, b_max.len())?;
+    Ok(dispatch!(
+        backend,
+        aabb_aabb_pairs_rows(a_min, a_max, b_min, b_max, out)
+    ))
+}
+
+/// One box against boxes given as flat coordinate rows (RTR4 §22.13.3): `out[k]` is
+/// [`scalar::aabb_aabb`] of `a` and the box `b_min[3k .. 3k + 3]`, `b_max[3k .. 3k + 3]`, on
+/// the best backend.
+///
+/// Returns `Ok(true)` when every row box is valid in the sense of [`Aabb::new`] (`a` itself
+/// is not checked), `Ok(false)` otherwise, the answers written either way. Errors with
+/// [`BatchError::LengthMismatch`], writing nothing, unless both row slices hold
+/// `3 · out.len()` values. Exact decision; bit-identical to [`scalar::aabb_aabb`] on every
+/// backend.
+pub fn aabb_aabb_rows(
+    a: &Aabb,
+    b_min: &[Real],
+    b_max: &[Real],
+    out: &mut [bool],
+) -> Result<bool, BatchError> {
+    aabb_aabb_rows_with(best_backend(), a, b_min, b_max, out)
+}
+
+/// [`aabb_aabb_rows`] on a chosen backend (an unavailable one runs `Scalar`).
+///
+/// Same errors, answers and validity flag as [`aabb_aabb_rows`] (RTR4 §22.13.3).
+pub fn aabb_aabb_rows_with(
+    backend: Backend,
+    a: &Aabb,
+    b_min: &[Real],
+    b_max: &[Real],
+    out: &mut [bool],
+) -> Result<bool, BatchError> {
+    let n = out.len();
+    check_rows("b_min", n, b_min.len())?;
+    check_rows("b_max", n, b_max.len())?;
+    Ok(dispatch!(backend, aabb_aabb_rows(a, b_min, b_max, out)))
+}
+
+/// One ray against boxes given as flat coordinate rows (RTR4 §22.7.1): `out_hit[k]` and
+/// `out_t[k]` are the answer of [`scalar::ray_aabb`] for the box `box_min[3k .. 3k + 3]`,
+/// `box_max[3k .. 3k + 3]` (`out_t[k] = +∞` on a miss), on the best backend, written
+/// straight into the outputs.
+///
+/// Returns `Ok(true)` when every box is valid in the sense of [`Aabb::new`], `Ok(false)`
+/// otherwise, the answers written either way. Errors with [`BatchError::LengthMismatch`],
+/// writing nothing, unless `out_t` has the length of `out_hit` and both row slices hold
+/// `3 · out_hit.len()` values. Degenerate boxes and NaN fields as [`ray_aabb`]. Bound as
+/// [`scalar::ray_aabb`] (conservative slabs widened by `2γ₃`); bit-identical to it on every
+/// backend.
+pub fn ray_aabb_rows(
+    ray: &Ray,
+    box_min: &[Real],
+    box_max: &[Real],
+    out_hit: &mut [bool],
+    out_t: &mut [Real],
+) -> Result<bool, BatchError> {
+    ray_aabb_rows_with(best_backend(), ray, box_min, box_max, out_hit, out_t)
+}
+
+/// [`ray_aabb_rows`] on a chosen backend (an unavailable one runs `Scalar`).
+///
+/// Same errors, answers and validity flag as [`ray_aabb_rows`] (RTR4 §22.7.1).
+pub fn ray_aabb_rows_with(
+    backend: Backend,
+    ray: &Ray,
+    box_min: &[Real],
+    box_max: &[Real],
+    out_hit: &mut [bool],
+    out_t: &mut [Real],
+) -> Result<bool, BatchError> {
+    let n = out_hit.len();
+    check_len("out_t", n, out_t.len())?;
+    check_rows("box_min", n, box_min.len())?;
+    check_rows("box_max", n, box_max.len())?;
+    Ok(dispatch!(
+        backend,
+        ray_aabb_rows(ray, box_min, box_max, out_hit, out_t)
+    ))
 }

@@ -189,6 +189,29 @@ pub fn ray_triangle(ray: &Ray, tri: &Triangle) -> Option<TriangleHit> {
     hit.then_some(TriangleHit { t, u, v })
 }
 
+/// Whether a box's corners make a valid [`Aabb`] in the sense of [`Aabb::new`]: every
+/// coordinate finite and `min ≤ max` on every axis. Written as `min ≥ −MAX`, `max ≤ MAX`,
+/// `min ≤ max` (each false on NaN), which together say exactly that; the row drivers'
+/// validity flag.
+#[inline(always)]
+pub(super) fn box_valid(min: [Real; 3], max: [Real; 3]) -> bool {
+    let mut ok = true;
+    for i in 0..3 {
+        ok &= (min[i] >= -Real::MAX) & (max[i] <= Real::MAX) & (min[i] <= max[i]);
+    }
+    ok
+}
+
+/// Row `r` of a flat array of 3-element rows (`src[3r .. 3r + 3]`), all NaN when it is not
+/// inside `src`.
+#[inline(always)]
+pub(super) fn row3(src: &[Real], r: usize) -> [Real; 3] {
+    match r.checked_mul(3).and_then(|a| src.get(a..a.checked_add(3)?)) {
+        Some(&[x, y, z]) => [x, y, z],
+        _ => [Real::NAN; 3],
+    }
+}
+
 /// Arvo's squared distance from a centre to a box, compared with `r²`.
 #[inline(always)]
 pub(super) fn sphere_aabb_raw(c: [Real; 3], r: Real, min: [Real; 3], max: [Real; 3]) -> bool {

@@ -70,6 +70,34 @@ pub(super) trait Simd: Copy {
     /// the allocation `base` points into.
     unsafe fn gather(self, base: *const u8, idx: Self::I) -> Self::V;
 
+    /// Rows `row .. row + LANES` of a flat array of 3-element rows (row `r` is
+    /// `src[3r .. 3r + 3]`, the layout of a C-contiguous `(N, 3)` array) as the three column
+    /// vectors `[x, y, z]`: lane `k` of column `c` is `src[3(row + k) + c]`. All lanes NaN
+    /// (never a hit) when those rows are not all inside `src`.
+    ///
+    /// The default gathers each column with the hardware gather; tokens with a cheaper
+    /// in-register transpose override it. Every version returns the same values.
+    #[inline(always)]
+    fn load_rows3(self, src: &[Self::E], row: usize) -> [Self::V; 3] {
+        let rows = row
+            .checked_mul(3)
+            .and_then(|a| Some((a, a.checked_add(3 * Self::LANES)?)))
+            .and_then(|(a, b)| src.get(a..b));
+        match rows {
+            Some(r) => {
+                let size = core::mem::size_of::<Self::E>();
+                let base = r.as_ptr().cast::<u8>();
+                core::array::from_fn(|c| {
+                    // SAFETY: lane `k` reads element `3k + c < 3 · LANES` of `r`, an
+                    // initialized, aligned `E` of the slice.
+                    unsafe { self.gather(base, self.offsets(3 * size, c * size)) }
+                })
+            }
+            // `load` past the end of an empty slice is the all-NaN vector.
+            None => [self.load(&[], 0); 3],
+        }
+    }
+
     /// Transposes `LANES` consecutive rows of 8 `E`s at `base` (the `f32` layout of `Aabb`
     /// and `Sphere`: two `Vec3A`, or a `Vec3A` and a scalar) into the 8 column vectors,
     /// reading only the row elements set in `fields` (bit `j` = element `j`; the other
@@ -221,7 +249,7 @@ macro_rules! avx512_impl {
 
 /// Implements [`Simd`] for an AVX2 token (`__m256`/`__m256d`, masks as vectors).
 macro_rules! avx2_impl {
-    ($tok:ident, $e:ty, $v:ty, $lanes:expr, $sfx:ident, $i:ty) => {
+    ($tok:ident, $e:ty, $v:ty, $lanes:expr, $sfx:ident, $i:ty $(, $extra:item)*) => {
         /// AVX2 token. Needs avx2.
         #[derive(Clone, Copy)]
         pub(super) struct $tok(());
@@ -340,7 +368,7 @@ macro_rules! avx2_impl {
                 // token proves avx2.
                 unsafe { paste_op!($sfx, gather, base, idx) }
             }
-
+            $($extra)*
         }
     };
 }
@@ -608,6 +636,39 @@ avx512_impl!(
             }
         }
         Some(cols)
+    },
+    #[inline(always)]
+    fn load_rows3(self, src: &[f32], row: usize) -> [__m512; 3] {
+        let rows = row
+            .checked_mul(3)
+            .and_then(|a| Some((a, a.checked_add(48)?)))
+            .and_then(|(a, b)| src.get(a..b));
+        let Some(r) = rows else {
+            return [self.splat(f32::NAN); 3];
+        };
+        // SAFETY: `r` holds 48 readable f32, three vectors of 16; the token proves avx512f.
+        let v = unsafe {
+            [
+                _mm512_loadu_ps(r.as_ptr()),
+                _mm512_loadu_ps(r.as_ptr().wrapping_add(16)),
+                _mm512_loadu_ps(r.as_ptr().wrapping_add(32)),
+            ]
+        };
+        core::array::from_fn(|c| {
+            // Element `3k + c` of the 48: first from `v[0] | v[1]` (indices < 32), then the
+            // rest from `v[2]` (index 16 + i of the second permute's second source).
+            let first = idx16(core::array::from_fn(|k| ((3 * k + c) % 32) as i32));
+            let second = idx16(core::array::from_fn(|k| {
+                let e = 3 * k + c;
+                if e < 32 {
+                    k as i32
+                } else {
+                    (16 + e - 32) as i32
+                }
+            }));
+            let t = sf!(_mm512_permutex2var_ps(v[0], first, v[1]));
+            sf!(_mm512_permutex2var_ps(t, second, v[2]))
+        })
     }
 );
 
@@ -618,7 +679,53 @@ fn idx16(t: [i32; 16]) -> __m512i {
     unsafe { core::ptr::read_unaligned(t.as_ptr().cast::<__m512i>()) }
 }
 avx512_impl!(Avx512Pd, f64, __m512d, __mmask8, 8, pd512, __m256i);
-avx2_impl!(Avx2Ps, f32, __m256, 8, ps256, __m256i);
+avx2_impl!(
+    Avx2Ps,
+    f32,
+    __m256,
+    8,
+    ps256,
+    __m256i,
+    #[inline(always)]
+    fn load_rows3(self, src: &[f32], row: usize) -> [__m256; 3] {
+        let rows = row
+            .checked_mul(3)
+            .and_then(|a| Some((a, a.checked_add(24)?)))
+            .and_then(|(a, b)| src.get(a..b));
+        let Some(r) = rows else {
+            return [self.splat(f32::NAN); 3];
+        };
+        let p = r.as_ptr();
+        // The 24 floats as six 4-float quarters q0..q5; q0|q3, q1|q4, q2|q5 put rows 0-3 in
+        // the low 128-bit half and rows 4-7 in the high half, where each half is the 4×3
+        // transpose of four rows.
+        // SAFETY: `r` holds 24 readable f32 (quarters at 0, 4, .., 20); the token proves avx2
+        // (which includes avx).
+        let (m03, m14, m25) = unsafe {
+            (
+                _mm256_insertf128_ps::<1>(
+                    _mm256_castps128_ps256(_mm_loadu_ps(p)),
+                    _mm_loadu_ps(p.wrapping_add(12)),
+                ),
+                _mm256_insertf128_ps::<1>(
+                    _mm256_castps128_ps256(_mm_loadu_ps(p.wrapping_add(4))),
+                    _mm_loadu_ps(p.wrapping_add(16)),
+                ),
+                _mm256_insertf128_ps::<1>(
+                    _mm256_castps128_ps256(_mm_loadu_ps(p.wrapping_add(8))),
+                    _mm_loadu_ps(p.wrapping_add(20)),
+                ),
+            )
+        };
+        // Per half, with rows a b c d: m03 = ax ay az bx, m14 = by bz cx cy, m25 = cz dx dy dz.
+        let xy = sf!(_mm256_shuffle_ps::<0b10_01_11_10>(m14, m25)); // cx cy dx dy
+        let yz = sf!(_mm256_shuffle_ps::<0b01_00_10_01>(m03, m14)); // ay az by bz
+        let x = sf!(_mm256_shuffle_ps::<0b10_00_11_00>(m03, xy)); // ax bx cx dx
+        let y = sf!(_mm256_shuffle_ps::<0b11_01_10_00>(yz, xy)); // ay by cy dy
+        let z = sf!(_mm256_shuffle_ps::<0b11_00_11_01>(yz, m25)); // az bz cz dz
+        [x, y, z]
+    }
+);
 avx2_impl!(Avx2Pd, f64, __m256d, 4, pd256, __m128i);
 
 /// The tokens of each precision.

@@ -15,6 +15,57 @@ use super::lanes::{lane3, AabbLanes, SphereLanes, TriangleHitLanes, TriangleLane
 use super::scalar::{aabb_aabb_raw, ray_aabb_raw, ray_triangle_raw, sphere_aabb_raw, SLAB_WIDEN};
 use super::simd::Simd;
 
+/// The ray's constants of the slab rule, splatted once per call.
+pub(super) struct SlabRay<S: Simd> {
+    ov: [S::V; 3],
+    iv: [S::V; 3],
+    tmin: S::V,
+    tmax: S::V,
+    g: S::V,
+    inf: S::V,
+    parallel: [bool; 3],
+}
+
+impl<S: Simd<E = Real>> SlabRay<S> {
+    #[inline(always)]
+    pub(super) fn new(s: S, ray: &Ray) -> Self {
+        let (o, inv) = (ray.origin.to_array(), ray.inv_dir.to_array());
+        Self {
+            ov: [s.splat(o[0]), s.splat(o[1]), s.splat(o[2])],
+            iv: [s.splat(inv[0]), s.splat(inv[1]), s.splat(inv[2])],
+            tmin: s.splat(ray.t_min),
+            tmax: s.splat(ray.t_max),
+            g: s.splat(SLAB_WIDEN),
+            inf: s.splat(Real::INFINITY),
+            parallel: ray.parallel,
+        }
+    }
+
+    /// One register of boxes (corners per axis): the hit mask and `t` (`+∞` on a miss), the
+    /// operations of [`super::scalar::ray_aabb`] lane by lane.
+    #[inline(always)]
+    pub(super) fn test(&self, s: S, mn: [S::V; 3], mx: [S::V; 3]) -> (S::M, S::V) {
+        let (mut tnear, mut tfar, mut ok) = (self.tmin, self.tmax, s.all());
+        for i in 0..3 {
+            if self.parallel[i] {
+                ok = s.and(ok, s.and(s.le(mn[i], self.ov[i]), s.le(self.ov[i], mx[i])));
+            } else {
+                let a = s.mul(s.sub(mn[i], self.ov[i]), self.iv[i]);
+                let bb = s.mul(s.sub(mx[i], self.ov[i]), self.iv[i]);
+                let lo = s.min(a, bb);
+                let hi = s.max(bb, a);
+                let lo = s.sub(lo, s.mul(s.abs(lo), self.g));
+                let hi = s.add(hi, s.mul(s.abs(hi), self.g));
+                ok = s.and(ok, s.ord(lo, hi));
+                tnear = s.max(lo, tnear);
+                tfar = s.min(hi, tfar);
+            }
+        }
+        let hit = s.and(ok, s.le(tnear, tfar));
+        (hit, s.select(hit, tnear, self.inf))
+    }
+}
+
 /// Ray/AABB slabs (see [`super::scalar::ray_aabb`]).
 #[inline(always)]
 pub(super) fn ray_aabb<S: Simd<E = Real>, const W: usize>(
@@ -25,34 +76,14 @@ pub(super) fn ray_aabb<S: Simd<E = Real>, const W: usize>(
 ) -> u32 {
     #[allow(clippy::let_unit_value)]
     let () = WidthCheck::<W>::OK;
-    let (o, inv) = (ray.origin.to_array(), ray.inv_dir.to_array());
-    let ov = [s.splat(o[0]), s.splat(o[1]), s.splat(o[2])];
-    let iv = [s.splat(inv[0]), s.splat(inv[1]), s.splat(inv[2])];
-    let (tmin, tmax) = (s.splat(ray.t_min), s.splat(ray.t_max));
-    let (g, inf) = (s.splat(SLAB_WIDEN), s.splat(Real::INFINITY));
+    let sr = SlabRay::new(s, ray);
     let mut mask = 0u32;
     let mut c = 0;
     while c + S::LANES <= W {
-        let (mut tnear, mut tfar, mut ok) = (tmin, tmax, s.all());
-        for i in 0..3 {
-            let mn = s.load(&b.min[i], c);
-            let mx = s.load(&b.max[i], c);
-            if ray.parallel[i] {
-                ok = s.and(ok, s.and(s.le(mn, ov[i]), s.le(ov[i], mx)));
-            } else {
-                let a = s.mul(s.sub(mn, ov[i]), iv[i]);
-                let bb = s.mul(s.sub(mx, ov[i]), iv[i]);
-                let lo = s.min(a, bb);
-                let hi = s.max(bb, a);
-                let lo = s.sub(lo, s.mul(s.abs(lo), g));
-                let hi = s.add(hi, s.mul(s.abs(hi), g));
-                ok = s.and(ok, s.ord(lo, hi));
-                tnear = s.max(lo, tnear);
-                tfar = s.min(hi, tfar);
-            }
-        }
-        let hit = s.and(ok, s.le(tnear, tfar));
-        s.store(&mut t_out[..], c, s.select(hit, tnear, inf));
+        let mn = [0, 1, 2].map(|i| s.load(&b.min[i], c));
+        let mx = [0, 1, 2].map(|i| s.load(&b.max[i], c));
+        let (hit, t) = sr.test(s, mn, mx);
+        s.store(&mut t_out[..], c, t);
         mask |= s.bits(hit) << c;
         c += S::LANES;
     }
@@ -271,14 +302,8 @@ pub(super) fn aabb_aabb_pairs<S: Simd<E = Real>, const W: usize>(
     let mut mask = 0u32;
     let mut c = 0;
     while c + S::LANES <= W {
-        let mut ok = s.all();
-        for i in 0..3 {
-            let m = s.and(
-                s.le(s.load(&a.min[i], c), s.load(&b.max[i], c)),
-                s.le(s.load(&b.min[i], c), s.load(&a.max[i], c)),
-            );
-            ok = s.and(ok, m);
-        }
+        let ld = |v: &[[Real; W]; 3]| [0, 1, 2].map(|i| s.load(&v[i], c));
+        let ok = aabb_aabb_v(s, ld(&a.min), ld(&a.max), ld(&b.min), ld(&b.max));
         mask |= s.bits(ok) << c;
         c += S::LANES;
     }
@@ -292,4 +317,39 @@ pub(super) fn aabb_aabb_pairs<S: Simd<E = Real>, const W: usize>(
         mask |= (h as u32) << l;
     }
     mask
+}
+
+/// One register of box pairs (corners per axis): the overlap mask, the comparisons of
+/// [`super::scalar::aabb_aabb`] lane by lane.
+#[inline(always)]
+pub(super) fn aabb_aabb_v<S: Simd<E = Real>>(
+    s: S,
+    amin: [S::V; 3],
+    amax: [S::V; 3],
+    bmin: [S::V; 3],
+    bmax: [S::V; 3],
+) -> S::M {
+    let mut ok = s.all();
+    for i in 0..3 {
+        let m = s.and(s.le(amin[i], bmax[i]), s.le(bmin[i], amax[i]));
+        ok = s.and(ok, m);
+    }
+    ok
+}
+
+/// One register of boxes: the lanes that are valid boxes in the sense of `Aabb::new` (every
+/// coordinate finite, `min ≤ max` on every axis), as [`super::scalar::box_valid`]:
+/// `min ≥ −MAX`, `max ≤ MAX` and `min ≤ max` (false on NaN), which together say exactly that.
+#[inline(always)]
+pub(super) fn box_valid_v<S: Simd<E = Real>>(s: S, mn: [S::V; 3], mx: [S::V; 3]) -> S::M {
+    let (big, nbig) = (s.splat(Real::MAX), s.splat(-Real::MAX));
+    let mut ok = s.all();
+    for i in 0..3 {
+        let m = s.and(
+            s.ge(mn[i], nbig),
+            s.and(s.le(mx[i], big), s.le(mn[i], mx[i])),
+        );
+        ok = s.and(ok, m);
+    }
+    ok
 }

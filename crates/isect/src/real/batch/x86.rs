@@ -145,6 +145,38 @@ macro_rules! backend {
             }
 
             #[target_feature(enable = $features)]
+            pub(in super::super) unsafe fn aabb_aabb_pairs_rows(
+                a_min: &[Real],
+                a_max: &[Real],
+                b_min: &[Real],
+                b_max: &[Real],
+                out: &mut [bool],
+            ) -> bool {
+                drivers::aabb_aabb_pairs_rows::<Wide>(wide_tok!(), a_min, a_max, b_min, b_max, out)
+            }
+
+            #[target_feature(enable = $features)]
+            pub(in super::super) unsafe fn aabb_aabb_rows(
+                a: &Aabb,
+                b_min: &[Real],
+                b_max: &[Real],
+                out: &mut [bool],
+            ) -> bool {
+                drivers::aabb_aabb_rows::<Wide>(wide_tok!(), a, b_min, b_max, out)
+            }
+
+            #[target_feature(enable = $features)]
+            pub(in super::super) unsafe fn ray_aabb_rows(
+                ray: &Ray,
+                box_min: &[Real],
+                box_max: &[Real],
+                hit: &mut [bool],
+                t: &mut [Real],
+            ) -> bool {
+                drivers::ray_aabb_rows::<Wide>(wide_tok!(), ray, box_min, box_max, hit, t)
+            }
+
+            #[target_feature(enable = $features)]
             pub(in super::super) unsafe fn aabb_aabb_pairs_many(
                 a: &[Aabb],
                 b: &[Aabb],
