@@ -9,7 +9,7 @@ use super::m::query::ray_box as q;
 use super::m::Vec3;
 use super::{arr, col, hits, inputs, intervals, tuple, Obj, One, BLOCK, T};
 use crate::arrays::{
-    bad_row, decode_block, decoded_len, first_bad, run_chunks, value_error, Cached, Mapped,
+    bad_row, decode_block, decoded_len, first_bad, run_chunks, value_error, Cached, Mapped, Rows,
 };
 use pyo3::prelude::*;
 
@@ -38,8 +38,11 @@ macro_rules! vs_aabb {
     };
 }
 
-/// The slab rule. One ray against many boxes runs the SIMD slice driver
-/// `batch::ray_aabb_many` (the same rule bit for bit).
+/// The slab rule. One ray against many boxes runs the SIMD row driver `batch::ray_aabb_rows`
+/// straight on the `(N, 3)` corner arrays (the same rule bit for bit, the boxes' validity
+/// checked in the same pass, the answers written into the result arrays); when only one of
+/// the two corner arrays broadcasts, the slice driver `batch::ray_aabb_many` on decoded
+/// boxes.
 #[allow(clippy::too_many_arguments)]
 pub fn ray_box_slabs<'py>(
     py: Python<'py>,
@@ -57,9 +60,62 @@ pub fn ray_box_slabs<'py>(
         if !ok {
             return Err(value_error(bad_row(&rays, 0)));
         }
+        let (lo, hi) = (box_min.rows(&[3])?, box_max.rows(&[3])?);
+        if lo.n == hi.n && lo.width == 3 && hi.width == 3 {
+            return many_rows(py, ray, &boxes, &lo, &hi);
+        }
         return many(py, ray, &boxes);
     }
     hits(py, &(rays, boxes), |(r, b)| q::slabs(&r, &b))
+}
+
+/// Rows per call of the row driver inside a chunk: the outputs just written are still in L1
+/// when the misses' `t` is turned into NaN.
+const ROWS_BLOCK: usize = 1024;
+
+/// One ray against every box by the row driver, reading the corner rows in place; the
+/// driver's validity flag replaces a separate check, and misses get NaN.
+fn many_rows<'py>(
+    py: Python<'py>,
+    ray: Ray,
+    boxes: &Aabbs<'_>,
+    lo: &Rows<'_, T>,
+    hi: &Rows<'_, T>,
+) -> Obj<'py> {
+    let n = decoded_len(boxes)?;
+    let r = py.allow_threads(|| {
+        run_chunks::<(Vec<bool>, Vec<T>)>(n, |base, (h, t)| {
+            let mut ok = true;
+            for (j, (h, t)) in h
+                .chunks_mut(ROWS_BLOCK)
+                .zip(t.chunks_mut(ROWS_BLOCK))
+                .enumerate()
+            {
+                let (b0, len) = (base + j * ROWS_BLOCK, h.len());
+                let (mn, mx) = (rows3(lo.data, b0, len), rows3(hi.data, b0, len));
+                ok &= batch::ray_aabb_rows(&ray, mn, mx, h, t) == Ok(true);
+                for (hk, tk) in h.iter().zip(t.iter_mut()) {
+                    if !*hk {
+                        *tk = T::NAN;
+                    }
+                }
+            }
+            if ok {
+                None
+            } else {
+                first_bad(boxes, base, h.len()).or(Some(base))
+            }
+        })
+    });
+    let (h, t) = r.map_err(|i| value_error(bad_row(boxes, i)))?;
+    tuple(py, [arr(py, h), arr(py, t)])
+}
+
+/// `3·len` values of rows `base..base + len` of flat rows (empty when out of range, which the
+/// driver then refuses).
+#[inline(always)]
+fn rows3(data: &[T], base: usize, len: usize) -> &[T] {
+    data.get(3 * base..3 * (base + len)).unwrap_or(&[])
 }
 
 /// One ray against every box by the batch driver, the boxes checked as they are gathered;
