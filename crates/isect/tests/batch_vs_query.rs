@@ -105,5 +105,95 @@ macro_rules! twin {
     };
 }
 
+/// Signed zeros, faces through the origin, flat boxes, parallel axes and NaN fields: the
+/// query's slab rule and the batch formula agree bit for bit on every combination (the
+/// query reduces the three slabs in a different association, which must not change which
+/// of several equal values — `+0` or `−0` — comes out).
+macro_rules! slab_ties {
+    ($name:ident, $m:ident) => {
+        #[test]
+        fn $name() {
+            use isect::$m::batch;
+            use isect::$m::geom::{Aabb, Ray};
+            use isect::$m::query::ray_box;
+            use isect::$m::{Real, Vec3};
+            // One axis runs over every combination of signed zeros and ±1 (origin,
+            // direction, box corners); the other two take a few configurations, the axes
+            // rotated so that the tie can sit on any of x, y, z.
+            let o_v: [Real; 4] = [-1.0, -0.0, 0.0, 1.0];
+            let d_v: [Real; 4] = [-1.0, -0.0, 0.0, 1.0];
+            let lo_v: [Real; 3] = [-1.0, -0.0, 0.0];
+            let hi_v: [Real; 3] = [-0.0, 0.0, 1.0];
+            let others: [(Real, Real, Real, Real); 6] = [
+                (0.0, 1.0, -1.0, 1.0),
+                (0.0, -1.0, -1.0, 1.0),
+                (-0.0, 0.5, -0.0, 2.0),
+                (0.5, 0.0, -1.0, 1.0),
+                (-2.0, 1.0, -1.0, 1.0),
+                (0.0, -0.0, 0.0, 0.0),
+            ];
+            let intervals: [(Real, Real); 3] = [
+                (0.0, Real::INFINITY),
+                (-0.0, 1.0),
+                (Real::NEG_INFINITY, Real::INFINITY),
+            ];
+            let mut n = 0;
+            for axis in 0..3 {
+                for &o in &o_v {
+                    for &d in &d_v {
+                        for &lo in &lo_v {
+                            for &hi in &hi_v {
+                                for (p, q) in (0..6).flat_map(|p| (0..6).map(move |q| (p, q))) {
+                                    let (mut org, mut dir, mut mn, mut mx) =
+                                        ([0.0; 3], [0.0; 3], [0.0; 3], [0.0; 3]);
+                                    let (oy, dy, ly, hy) = others[p];
+                                    let (oz, dz, lz, hz) = others[q];
+                                    let ax = [axis, (axis + 1) % 3, (axis + 2) % 3];
+                                    (org[ax[0]], dir[ax[0]], mn[ax[0]], mx[ax[0]]) = (o, d, lo, hi);
+                                    (org[ax[1]], dir[ax[1]], mn[ax[1]], mx[ax[1]]) =
+                                        (oy, dy, ly, hy);
+                                    (org[ax[2]], dir[ax[2]], mn[ax[2]], mx[ax[2]]) =
+                                        (oz, dz, lz, hz);
+                                    let v = |a: [Real; 3]| Vec3::new(a[0], a[1], a[2]);
+                                    for &(t0, t1) in &intervals {
+                                        for nan in 0..4 {
+                                            let mut r = Ray::new_unchecked(v(org), v(dir), t0, t1);
+                                            let mut b = Aabb {
+                                                min: v(mn),
+                                                max: v(mx),
+                                            };
+                                            match nan {
+                                                1 => b.min[ax[1]] = Real::NAN,
+                                                2 => b.max[ax[0]] = Real::NAN,
+                                                3 => r.origin[ax[2]] = Real::NAN,
+                                                _ => {}
+                                            }
+                                            let q = ray_box::slabs(&r, &b).map(|h| h.t.to_bits());
+                                            let s = batch::scalar::ray_aabb(&r, &b)
+                                                .map(|h| h.t.to_bits());
+                                            assert_eq!(q, s, "ray {r:?} box {b:?}");
+                                            let qi = ray_box::slabs_interval(&r, &b)
+                                                .map(|h| h.0.to_bits());
+                                            assert_eq!(
+                                                qi, q,
+                                                "interval start, ray {r:?} box {b:?}"
+                                            );
+                                            n += 1;
+                                        }
+                                    }
+                                }
+                            }
+                        }
+                    }
+                }
+            }
+            assert!(n > 100_000);
+        }
+    };
+}
+
+slab_ties!(f32_slab_ties_and_zeros, f32);
+slab_ties!(f64_slab_ties_and_zeros, f64);
+
 twin!(f32_twin, f32);
 twin!(f64_twin, f64);

@@ -102,26 +102,116 @@ fn slab_axis(
     lo <= hi
 }
 
+/// Per-component `min`/`max` with the x86 `MINPS`/`MAXPS` semantics of the batch kernels'
+/// `min_sel`/`max_sel` (`min_sel(a, b) = if a < b { a } else { b }`: a NaN in either operand,
+/// or a tie, gives `b`), for this twin's vector type. On `Vec3A` these are single `minps` /
+/// `maxps` instructions; `DVec3`'s own `min`/`max` follow IEEE `minNum`, so the `f64` twin
+/// spells the selects out.
+trait SelMinMax: Copy {
+    /// True when the three components are one vector register (`Vec3A`): per-axis work is
+    /// then one instruction, so the rule's per-axis widening is applied as written; the
+    /// scalar `DVec3` widens the two reduced values instead (the same bits, see
+    /// [`slabs_core`]).
+    const SIMD: bool;
+    fn min_sel(self, other: Self) -> Self;
+    fn max_sel(self, other: Self) -> Self;
+}
+
+impl SelMinMax for glam::Vec3A {
+    const SIMD: bool = true;
+    #[inline(always)]
+    fn min_sel(self, other: Self) -> Self {
+        // glam's SSE2 backend (used whenever SSE2 is enabled, as on every x86-64 target)
+        // implements `min` as `_mm_min_ps(self, other)`; elsewhere the select is spelled out.
+        #[cfg(all(target_arch = "x86_64", target_feature = "sse2"))]
+        {
+            self.min(other)
+        }
+        #[cfg(not(all(target_arch = "x86_64", target_feature = "sse2")))]
+        {
+            glam::Vec3A::select(self.cmplt(other), self, other)
+        }
+    }
+    #[inline(always)]
+    fn max_sel(self, other: Self) -> Self {
+        #[cfg(all(target_arch = "x86_64", target_feature = "sse2"))]
+        {
+            self.max(other)
+        }
+        #[cfg(not(all(target_arch = "x86_64", target_feature = "sse2")))]
+        {
+            glam::Vec3A::select(self.cmpgt(other), self, other)
+        }
+    }
+}
+
+impl SelMinMax for glam::DVec3 {
+    const SIMD: bool = false;
+    #[inline(always)]
+    fn min_sel(self, other: Self) -> Self {
+        let m = |a: f64, b: f64| if a < b { a } else { b };
+        glam::DVec3::new(m(self.x, other.x), m(self.y, other.y), m(self.z, other.z))
+    }
+    #[inline(always)]
+    fn max_sel(self, other: Self) -> Self {
+        let m = |a: f64, b: f64| if a > b { a } else { b };
+        glam::DVec3::new(m(self.x, other.x), m(self.y, other.y), m(self.z, other.z))
+    }
+}
+
 /// The prescribed slab rule: `(hit, t_near, t_far)`.
+///
+/// With no parallel axis the three slabs run at once and without data-dependent branches:
+/// `lo = min_sel(a, b)`, `hi = max_sel(b, a)` per axis (a NaN in `a` lands in `hi`, one in
+/// `b` in `lo`, so `lo ≤ hi` on every axis is false exactly when a NaN appeared), then
+/// `t_near = max_sel(max_sel(lo_z, lo_y), max_sel(lo_x, t_min))` — the rule's sequential
+/// `max_sel(lo_z, max_sel(lo_y, max_sel(lo_x, t_min)))` reassociated: both return the
+/// earliest (in the order `t_min`, x, y, z) of the largest values, so they agree bit for bit,
+/// signed zeros included — and likewise `t_far`.
+///
+/// On `Vec3A` each axis is widened as the rule says (one vector operation for all three)
+/// and the per-axis `lo ≤ hi` also catches the `∞ − ∞` of widening an overflowed parameter.
+/// On the scalar `DVec3` the two reduced values are widened instead: the widening
+/// `x ↦ x − |x|·G` is monotone and keeps the sign of zero, so the earliest largest widened
+/// value is the widening of the earliest largest one (same bits), and a NaN from widening
+/// `±∞` appears there exactly when it appears on some axis (checked by `lo ≤ hi` after the
+/// widening).
 #[inline(always)]
 fn slabs_core(ray: &Ray, b: &Aabb) -> (bool, Real, Real) {
     let p = ray.parallel;
     if !(p[0] | p[1] | p[2]) {
-        // No parallel axis: the three slabs at once in the vector unit. The widening
-        // x ↦ x − |x|·G (and x ↦ x + |x|·G) is monotone in floating point, so applying it
-        // after the max (min) over the axes gives exactly the per-axis rule.
         let a = (b.min - ray.origin) * ray.inv_dir;
         let c = (b.max - ray.origin) * ray.inv_dir;
-        let nan_free = (a.cmpeq(a) & c.cmpeq(c)).all();
-        let lmax = a.min(c).max_element();
-        let hmin = a.max(c).min_element();
-        let lo = lmax - lmax.abs() * SLAB_WIDENING;
-        let hi = hmin + hmin.abs() * SLAB_WIDENING;
-        let tn = if lo > ray.t_min { lo } else { ray.t_min };
-        let tf = if hi < ray.t_max { hi } else { ray.t_max };
-        // `lo <= hi` is false when the widening overflowed into NaN.
-        return (nan_free & (lo <= hi) & (tn <= tf), tn, tf);
+        let lo = a.min_sel(c);
+        let hi = c.max_sel(a);
+        if <Vec3 as SelMinMax>::SIMD {
+            let lo = lo - lo.abs() * SLAB_WIDENING;
+            let hi = hi + hi.abs() * SLAB_WIDENING;
+            let tn = fmax(fmax(lo.z, lo.y), fmax(lo.x, ray.t_min));
+            let tf = fmin(fmin(hi.z, hi.y), fmin(hi.x, ray.t_max));
+            // A NaN lane can only turn a hit into a miss, so the misses (half the calls at a
+            // 50% hit rate) skip the NaN check.
+            if !(tn <= tf) {
+                return (false, tn, tf);
+            }
+            return (lo.cmple(hi).all(), tn, tf);
+        }
+        let ordered = lo.cmple(hi).all();
+        let lm = fmax(fmax(lo.z, lo.y), lo.x);
+        let hm = fmin(fmin(hi.z, hi.y), hi.x);
+        let lm = lm - lm.abs() * SLAB_WIDENING;
+        let hm = hm + hm.abs() * SLAB_WIDENING;
+        let tn = fmax(lm, ray.t_min);
+        let tf = fmin(hm, ray.t_max);
+        return (ordered & (lm <= hm) & (tn <= tf), tn, tf);
     }
+    slabs_core_parallel(ray, b)
+}
+
+/// [`slabs_core`] for a ray with a parallel axis, axis by axis (out of line: rare).
+#[inline(never)]
+fn slabs_core_parallel(ray: &Ray, b: &Aabb) -> (bool, Real, Real) {
+    let p = ray.parallel;
     let (o, inv) = (ray.origin, ray.inv_dir);
     let (mut tn, mut tf) = (ray.t_min, ray.t_max);
     let ok = slab_axis(o.x, inv.x, b.min.x, b.max.x, p[0], &mut tn, &mut tf)
