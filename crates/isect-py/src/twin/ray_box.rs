@@ -94,10 +94,10 @@ fn many_rows<'py>(
                 let (b0, len) = (base + j * ROWS_BLOCK, h.len());
                 let (mn, mx) = (rows3(lo.data, b0, len), rows3(hi.data, b0, len));
                 ok &= batch::ray_aabb_rows(&ray, mn, mx, h, t) == Ok(true);
+                // An unconditional select (not a conditional store): it vectorizes, and no
+                // branch mispredicts at a 50% hit rate.
                 for (hk, tk) in h.iter().zip(t.iter_mut()) {
-                    if !*hk {
-                        *tk = T::NAN;
-                    }
+                    *tk = if *hk { *tk } else { T::NAN };
                 }
             }
             if ok {
