@@ -180,6 +180,29 @@ macro_rules! twin {
                     prop_assert_eq!(s.ray_cast(&ray), geometric(&ray, &s));
                 }
 
+                /// A negative radius is an empty ball: no method hits, whatever the ray (the
+                /// fast paths square the radius, so this checks that its sign is looked at).
+                #[test]
+                fn negative_radius_never_hits(c in case()) {
+                    let (ray, mut s) = build(&c);
+                    s.radius = -s.radius.abs() - 0.25;
+                    prop_assert_eq!(geometric(&ray, &s), None);
+                    prop_assert_eq!(algebraic(&ray, &s), None);
+                    prop_assert!(!intersects_exact(&ray, &s));
+                }
+
+                /// `t_min = −0` (same interval as `+0`, but not the fast path's bit pattern)
+                /// and bounded intervals agree with the reference through every path.
+                #[test]
+                fn geometric_signed_zero_and_bounded_intervals(c in case(), t1 in 0.0f64..8.0) {
+                    for (t_min, t_max) in [(-0.0, f64::INFINITY), (0.0, t1), (-0.0, t1), (0.0, f64::INFINITY)] {
+                        let c2 = Case { t_min, t_max, ..c.clone() };
+                        let (ray, s) = build(&c2);
+                        let rf = reference(&c2);
+                        check_hit("geometric", &c2, &rf, geometric(&ray, &s))?;
+                    }
+                }
+
                 /// Scaling space by 2^k and the direction by 2^m (exact in floats) changes
                 /// nothing but t, by 2^(k−m): the fast path's gates and the slow path must agree.
                 #[test]

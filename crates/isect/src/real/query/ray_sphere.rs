@@ -516,27 +516,96 @@ pub fn algebraic_interval(ray: &Ray, s: &Sphere) -> Option<(Real, Real)> {
 /// (RTR4 §22.6.2), adapted to the closed interval `[t_min, t_max]` and an unnormalized
 /// direction.
 ///
-/// The book's tests run in its order, each as early as possible: is the start of the segment
-/// inside (`l² ≤ r²`: hit at `t_min`)? Is the sphere behind it (`s < 0` with the start outside:
-/// reject)? Does the line miss (`m² > r²`, here `Δ = a(r² − m²) < 0`: reject)? Only then the
-/// square root, `t = (s − √Δ)/a` (the book's `s − q` for a unit direction), and the `t_max`
-/// end. Degenerate and non-finite input as [`algebraic`].
+/// The book's tests: is the start of the segment inside (`l² ≤ r²`: hit at `t_min`)? Is the
+/// sphere behind it (`s < 0` with the start outside: reject)? Does the line miss (`m² > r²`,
+/// here `Δ = a(r² − m²) < 0`: reject)? Otherwise `t = (s − √Δ)/a` (the book's `s − q` for a
+/// unit direction), then the `t_max` end. The line-miss rejection comes first here: it holds
+/// for every interval, needs only `Δ` and its bound, and is the common way to miss, so at a
+/// 50% hit rate half the calls end after one filtered sign. For the common ray `[0, ∞)` the
+/// remaining tests are the book's in the order "outside and ahead → entry", "inside →
+/// `t_min`"; other intervals take [`geometric_core`]'s certified version of the book's
+/// order. Degenerate and non-finite input as [`algebraic`].
 ///
 /// **Exact decision** (each rejection is a filtered sign; see the module docs). `t` within the
 /// module's bound.
 #[inline]
 pub fn geometric(ray: &Ray, s: &Sphere) -> Option<RayHit> {
+    let f = ray.origin - s.center;
+    let d = ray.dir;
+    let r = s.radius;
+    let a = d.dot(d);
+    let phi = f.dot(f);
+    let beta = f.dot(d);
+    let rho = r * r;
+    let sum = phi + rho;
+    let gamma = phi - rho;
+    let q = a * sum;
+    let delta = beta * beta - a * gamma;
+    // −E for Δ: the bound of `Quad::delta`, negated once (a negative factor, so the miss
+    // test is a single comparison).
+    let e_dn = -<Real as Fp>::C_DELTA * q;
+    // The lower magnitude gate of `gate` (false on NaN): below it the bounds do not hold.
+    if !(fmin(a, sum) >= <Real as Fp>::A_MIN) {
+        return geometric_bounded(ray, s);
+    }
+    // Δ < −E: the line misses the ball (of radius |r|), so every segment of it misses, for
+    // any interval and any sign of the radius. Without the upper gate this is still certain:
+    // with `q` finite every intermediate is finite except possibly `β²` (then `Δ` is `+∞`
+    // or NaN and the test fails), since `|aγ| ≤ a·(f·f + r²)` rounds to at most `q`; with
+    // `q = ∞` the bound is `−∞` and the test fails.
+    if delta < e_dn {
+        return None;
+    }
+    let unbounded = (ray.t_min.to_bits() | (ray.t_max.to_bits() ^ Real::INFINITY.to_bits())) == 0;
+    if !(unbounded & (r >= 0.0)) {
+        return geometric_bounded(ray, s);
+    }
+    // The rest of `gate`, and Δ > E (certainly positive).
+    if !((-delta < e_dn) & (q <= <Real as Fp>::BIG)) {
+        return slow_hit(ray, s);
+    }
+    let e_g = <Real as Fp>::C_GAMMA * sum;
+    if gamma > e_g {
+        // Outside, and Δ > E with γ > 0 certifies the sign of β (β² ≥ Δ > C_BETA·Q): behind
+        // (the book's `s < 0` rejection) or the entry ahead, the `Enter` arm of
+        // `geometric_bounded` (its `min` with `t_max = +∞` is the identity: `t0` is finite
+        // inside the gate).
+        if !(beta < 0.0) {
+            return None;
+        }
+        let t0 = (-beta - delta.sqrt()) / a;
+        Some(RayHit {
+            t: fmax(t0, ray.t_min),
+        })
+    } else if gamma < -e_g {
+        // The origin is inside (the book's `l² ≤ r²`).
+        Some(RayHit { t: ray.t_min })
+    } else {
+        slow_hit(ray, s)
+    }
+}
+
+/// [`slow`] as a hit, out of line (the filter's rare undecided cases).
+#[cold]
+#[inline(never)]
+fn slow_hit(ray: &Ray, s: &Sphere) -> Option<RayHit> {
+    slow(ray, s).map(|(t, _)| RayHit { t })
+}
+
+/// [`geometric`] for any interval: the book's order with early exits ([`geometric_core`]).
+#[inline(never)]
+fn geometric_bounded(ray: &Ray, s: &Sphere) -> Option<RayHit> {
     let (t_min, t_max) = (ray.t_min, ray.t_max);
     if !(s.radius >= 0.0) || !(t_min <= t_max) {
         return None;
     }
     let Some(qd) = quad_vec(ray.origin, ray.dir, s.center, s.radius) else {
-        return slow(ray, s).map(|(t, _)| RayHit { t });
+        return slow_hit(ray, s);
     };
     match geometric_core(&qd, t_min, t_max) {
         (Verdict::Miss, _) => None,
         (Verdict::Start, _) => Some(RayHit { t: t_min }),
-        (Verdict::Unsure, _) => slow(ray, s).map(|(t, _)| RayHit { t }),
+        (Verdict::Unsure, _) => slow_hit(ray, s),
         (Verdict::Enter, delta) => {
             let t0 = (-qd.beta - delta.sqrt()) / qd.a;
             Some(RayHit {
