@@ -19,6 +19,7 @@ use pyo3::prelude::*;
 use std::sync::atomic::{AtomicBool, Ordering};
 
 pub mod arrays;
+pub mod bound;
 pub mod py;
 
 use arrays::{common_len, fill, input};
@@ -132,5 +133,6 @@ fn _isect(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("TT_SEGMENT", t32::triangle_triangle::SEGMENT)?;
     m.add("TT_POLYGON", t32::triangle_triangle::POLYGON)?;
     py::register_all(m)?;
+    bound::register(m)?;
     Ok(())
 }

@@ -54,6 +54,16 @@ direction or plane normal, a negative radius or half-extent, ``t_min > t_max``, 
 singular frustum matrix raise ``ValueError`` naming the argument and the row. The checks are
 fused into the kernel loop (one pass over the data).
 
+Bounding volumes and meshes
+---------------------------
+``isect.load(path)`` reads a mesh file into an ``isect.Mesh`` (``vertices (V, 3) float32``,
+``faces (F, 3) uint32``). ``aabb``, ``kdop``, ``bounding_sphere``, ``convex_hull`` and ``obb``
+bound an ``(N, 3)`` float32/float64 point array, or a mesh (``isect.Mesh`` or any object with
+``vertices`` and ``faces``, e.g. a ``trimesh.Trimesh``: its referenced vertices only), and return
+frozen objects with read-only NumPy fields and ``.volume``, ``.area``, ``.mean_width``;
+``hit_probability(inner, outer)`` gives the relative hit probabilities of RTR4 §22.4. Every
+returned volume contains every point in exact arithmetic.
+
 Threads
 -------
 The GIL is released while the kernels run, in parallel over all cores (rayon); results do not
@@ -66,6 +76,28 @@ answers as the scalar functions.
 from __future__ import annotations
 
 from . import _isect
+from ._bound import (
+    KDOP_KS,
+    OBB_METHODS,
+    SPHERE_METHODS,
+    Aabb,
+    BoundingVolume,
+    HitProbability,
+    Hull,
+    Kdop,
+    Obb,
+    Sphere,
+    aabb,
+    area,
+    bounding_sphere,
+    convex_hull,
+    hit_probability,
+    kdop,
+    mean_width,
+    obb,
+    volume,
+)
+from ._mesh import Mesh, MeshFileError, load
 from ._aabb_aabb import aabb_aabb_overlap, aabb_aabb_overlap_center_half
 from ._frustum import (
     frustum_frustum_aabb,
@@ -273,5 +305,28 @@ __all__ = [
     "sat_overlap_cached",
     "sat_cache",
     "batch_backend",
+    # bounding volumes and meshes
+    "Mesh",
+    "MeshFileError",
+    "load",
+    "aabb",
+    "kdop",
+    "bounding_sphere",
+    "convex_hull",
+    "obb",
+    "volume",
+    "area",
+    "mean_width",
+    "hit_probability",
+    "Aabb",
+    "Kdop",
+    "Sphere",
+    "Hull",
+    "Obb",
+    "HitProbability",
+    "BoundingVolume",
+    "SPHERE_METHODS",
+    "OBB_METHODS",
+    "KDOP_KS",
 ]
 

@@ -17,6 +17,7 @@ use pyo3::types::PyTuple;
 pub mod dec;
 
 pub mod aabb_aabb;
+pub mod bound;
 pub mod frustum;
 pub mod kdop_kdop;
 pub mod obb_obb;
