@@ -1,6 +1,6 @@
-//! The `#[pyfunction]`s of bounding volumes (RTR4 §22.3–22.4) and meshes: each picks the twin
-//! by the dtype of its point array (or of the first array of a bounding volume) and calls
-//! `src/twin/bound.rs`; meshes are `f32` only. The Python layer (`python/isect/_bound.py`,
+//! The `#[pyfunction]`s of bounding volumes (RTR4 §22.3–22.4) and meshes: each construction
+//! picks the twin by the dtype of its point array and calls `src/twin/bound.rs`; measures run
+//! in the `f64` twin; meshes are `f32` only. The Python layer (`python/isect/_bound.py`,
 //! `_mesh.py`) holds the result classes, defaults and docstrings.
 
 use numpy::{IntoPyArray, PyArrayMethods, PyReadonlyArray2, PyUntypedArrayMethods};
@@ -10,7 +10,7 @@ use pyo3::types::PyTuple;
 use std::path::PathBuf;
 
 pyo3::create_exception!(
-    _isect,
+    isect,
     MeshFileError,
     PyValueError,
     "A mesh file that exists but cannot be read as a mesh (unknown format, corrupt or \
@@ -51,32 +51,20 @@ pub fn bound_hull<'py>(py: Python<'py>, points: &Any<'py>) -> PyResult<Any<'py>>
     crate::twin!(points, |m, T, k| { k::bound::bound_hull(py, points) })
 }
 
-/// The first NumPy array among a volume's fields: its dtype picks the twin.
-fn first_array<'py>(args: &Bound<'py, PyTuple>) -> PyResult<Any<'py>> {
-    for a in args.iter() {
-        if a.downcast::<numpy::PyUntypedArray>().is_ok() {
-            return Ok(a);
-        }
-    }
-    Err(PyValueError::new_err(
-        "bv: not a bounding volume of isect (no arrays)",
-    ))
-}
-
-/// `(volume, area, mean_width)` of a bounding volume given by kind and fields.
+/// `(volume, area, mean_width)` of a bounding volume given by kind and fields, in the `f64`
+/// twin (the Python layer widens `float32` fields exactly; `"obb_f32"` keeps a `float32` box,
+/// checked by the `f32` rule, then widened).
 #[pyfunction]
 pub fn bound_measures<'py>(
     py: Python<'py>,
     kind: &str,
     args: &Bound<'py, PyTuple>,
 ) -> PyResult<Any<'py>> {
-    let first = first_array(args)?;
-    crate::twin!(&first, |m, T, k| {
-        k::bound::bound_measures(py, kind, args)
-    })
+    crate::t64::bound::bound_measures(py, kind, args)
 }
 
-/// `(point, ray, plane)` relative hit probabilities (both volumes of one dtype).
+/// `(point, ray, plane)` relative hit probabilities, in the `f64` twin like
+/// [`bound_measures`].
 #[pyfunction]
 pub fn bound_hit_probability<'py>(
     py: Python<'py>,
@@ -85,10 +73,7 @@ pub fn bound_hit_probability<'py>(
     outer_kind: &str,
     outer: &Bound<'py, PyTuple>,
 ) -> PyResult<Any<'py>> {
-    let first = first_array(inner)?;
-    crate::twin!(&first, |m, T, k| {
-        k::bound::bound_hit_probability(py, inner_kind, inner, outer_kind, outer)
-    })
+    crate::t64::bound::bound_hit_probability(py, inner_kind, inner, outer_kind, outer)
 }
 
 /// A mesh's arrays: `(vertices (V, 3) float32, faces (F, 3) uint32, unreferenced_count)`.

@@ -254,7 +254,22 @@ SPECS: List[Spec] = [Spec(name, _s(sig), out) for name, sig, out in TABLE if has
 BY_NAME = {s.name: s for s in SPECS}
 
 # Functions present in isect but missing from the table fail test_table_is_complete.
-NOT_IN_TABLE = {  # shape objects: tested in test_sat.py
+# Bounding volumes and meshes (one point set in, one object out): tested in test_bounds.py and
+# test_load.py.
+BOUND_FUNCTIONS = {
+    "load",
+    "aabb",
+    "kdop",
+    "bounding_sphere",
+    "convex_hull",
+    "obb",
+    "volume",
+    "area",
+    "mean_width",
+    "hit_probability",
+}
+
+NOT_IN_TABLE = BOUND_FUNCTIONS | {  # shape objects: tested in test_sat.py
     "sat_overlap",
     "sat_overlap_exact",
     "sat_separating_axis",

@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 import isect
-from cases import FIXED, NOT_IN_TABLE, SPECS, Spec, mutations, row_shape
+from cases import BOUND_FUNCTIONS, FIXED, NOT_IN_TABLE, SPECS, Spec, mutations, row_shape
 
 IDS = [s.name for s in SPECS]
 N = 9
@@ -216,6 +216,8 @@ def test_submodules_mirror_rust_paths():
         f = getattr(isect, name)
         if not inspect.isfunction(f) or name in ("triangle_is_degenerate", "batch_backend"):
             continue
+        if name in BOUND_FUNCTIONS:  # bounding volumes: isect::{f32,f64}::bound, no query file
+            continue
         if name == "sat_cache":
             assert isect.sat.sat_cache is f
             continue
@@ -235,7 +237,7 @@ def test_native_stub_lists_every_native_function():
 
     stub = pathlib.Path(isect.__file__).with_name("_isect.pyi").read_text()
     tree = ast.parse(stub)
-    names = {n.name for n in tree.body if isinstance(n, ast.FunctionDef)}
+    names = {n.name for n in tree.body if isinstance(n, (ast.FunctionDef, ast.ClassDef))}
     native = {n for n in dir(_isect) if callable(getattr(_isect, n)) and not n.startswith("__")}
     assert native == names
     # each stub's parameter count matches the native function's

@@ -100,7 +100,7 @@ class BoundingVolume:
         raise NotImplementedError
 
     def _measures(self) -> Tuple[float, float, float]:
-        v, a, w = _isect.bound_measures(self._kind, self._args())
+        v, a, w = _isect.bound_measures(*_widen(self))
         return float(v), float(a), float(w)
 
     @property
@@ -374,8 +374,8 @@ def _bv(x: Any, name: str) -> BoundingVolume:
 _MEASURE_DOC = (
     "Parameters\n----------\n{arg} : Aabb, Kdop, Sphere, Hull or Obb\n    A result of the isect "
     "constructions (any dtype).\n\nReturns\n-------\nfloat\n\nExactness\n---------\n{exact}\n\n"
-    "Rust\n----\n``isect::{{f32,f64}}::bound::measure::Measure::{rust}``, computed in the float32 or "
-    "float64 twin of the volume's arrays."
+    "Rust\n----\n``isect::f64::bound::measure::Measure::{rust}``: float32 volumes are widened to "
+    "float64\n(exactly) first, so the measure of a float32 volume cannot overflow float32."
 )
 
 
@@ -412,20 +412,23 @@ mean_width.__doc__ = (
 )
 
 
-def _widen(bv: BoundingVolume) -> Tuple[Any, ...]:
-    return tuple(a.astype(np.float64) if isinstance(a, np.ndarray) and a.dtype == np.float32 else a
-                 for a in bv._args())
+def _widen(bv: BoundingVolume) -> Tuple[str, Tuple[Any, ...]]:
+    """The volume's kind and fields in float64 (exact): measures run in the float64 twin, so a
+    float32 volume's measure neither overflows nor underflows float32. A float32 OBB stays
+    float32 (kind ``obb_f32``): its axes are orthonormal to float32 precision, checked by the
+    float32 rule, and widened on the Rust side."""
+    args = bv._args()
+    if isinstance(bv, Obb) and bv.center.dtype == np.float32:
+        return "obb_f32", args
+    return bv._kind, tuple(
+        np.ascontiguousarray(a, dtype=np.float64) if isinstance(a, np.ndarray) and a.dtype.kind == "f" else a
+        for a in args
+    )
 
 
 def hit_probability(inner: BV, outer: BV) -> HitProbability:
     a, b = _bv(inner, "inner"), _bv(outer, "outer")
-    da = next(x.dtype for x in a._args() if isinstance(x, np.ndarray))
-    db = next(x.dtype for x in b._args() if isinstance(x, np.ndarray))
-    if da == db:
-        pa, pb = a._args(), b._args()
-    else:
-        pa, pb = _widen(a), _widen(b)
-    point, ray, plane = _isect.bound_hit_probability(a._kind, pa, b._kind, pb)
+    point, ray, plane = _isect.bound_hit_probability(*_widen(a), *_widen(b))
     return HitProbability(float(point), float(ray), float(plane))
 
 
@@ -434,8 +437,8 @@ hit_probability.__doc__ = (
     "random points, rays and planes that meet ``outer``, the fraction that meet ``inner``\n"
     "(volume, surface-area and mean-width ratios).\n\n"
     "Parameters\n----------\ninner, outer : Aabb, Kdop, Sphere, Hull or Obb\n"
-    "    ``inner`` should lie inside ``outer`` (not checked); the ratios are computed in float64\n"
-    "    unless both are float32.\n\nReturns\n-------\nHitProbability\n    ``(point, ray, plane)``.\n\n"
+    "    ``inner`` should lie inside ``outer`` (not checked); float32 volumes are widened to\n"
+    "    float64 (exactly) and the ratios computed there.\n\nReturns\n-------\nHitProbability\n    ``(point, ray, plane)``.\n\n"
     "Exactness\n---------\nRatios of rounded measures.\n\n"
-    "Rust\n----\n``isect::{f32,f64}::bound::measure::relative_hit_probability``"
+    "Rust\n----\n``isect::f64::bound::measure::relative_hit_probability``"
 )

@@ -289,6 +289,29 @@ pub fn body(kind: &str, args: &Bound<'_, PyTuple>) -> PyResult<Body> {
             ];
             Ok(Body::Obb(Obb::new(v(c), axes, v(h)).map_err(geom_error)?))
         }
+        "obb_f32" => {
+            // A float32 box measured in this twin: its axes pass the float32 rule of
+            // `Obb::new` (orthonormal to float32 precision), then widen exactly.
+            let get = |at: usize, name: &str, n: usize| -> PyResult<Vec<f32>> {
+                let x = args.get_item(at)?;
+                let x = input::<f32>(&x, "bv")?;
+                let r = x.rows(x.shape())?;
+                if r.data.len() != n {
+                    return Err(value_error(format!("bv: {name} must hold {n} values")));
+                }
+                Ok(r.data.to_vec())
+            };
+            let (c, a, h) = (get(0, "center", 3)?, get(1, "axes", 9)?, get(2, "half", 3)?);
+            let f = |i: usize, x: &[f32]| glam::Vec3A::new(x[i], x[i + 1], x[i + 2]);
+            let o = isect::f32::geom::Obb::new(f(0, &c), [f(0, &a), f(3, &a), f(6, &a)], f(0, &h))
+                .map_err(geom_error)?;
+            let w = |v: glam::Vec3A| Vec3::new(v.x as T, v.y as T, v.z as T);
+            Ok(Body::Obb(Obb {
+                center: w(o.center),
+                axes: o.axes.map(w),
+                half: w(o.half),
+            }))
+        }
         "kdop" => {
             let lo = input::<T>(&args.get_item(0)?, "bv")?;
             let hi = input::<T>(&args.get_item(1)?, "bv")?;
