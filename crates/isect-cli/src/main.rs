@@ -1,7 +1,9 @@
 //! `isect`: the command line. Subcommands translate arguments and call the library; they hold
 //! no algorithm.
 
+mod bounds;
 mod demo;
+mod render;
 
 use std::process::ExitCode;
 
@@ -11,6 +13,11 @@ isect — geometric intersection tests of RTR4 chapter 22
 USAGE:
     isect demo [--n N] [--seed S]   run every query family on a generated scene and print a
                                     table of answers, agreement with the exact method, ns/test
+    isect bounds MESH [--png OUT.png] [--show aabb,sphere,obb,hull] [--rotations N]
+                                    every bounding volume of a mesh file (AABB, k-DOPs,
+                                    spheres, hull, OBBs): volume, area, ratio to the tightest
+                                    of its kind, ms and ns/vertex; --png draws the mesh with
+                                    the chosen volumes (sphere:METHOD, obb:METHOD select one)
     isect help                      this text
 ";
 
@@ -30,6 +37,10 @@ fn run(args: &[String]) -> Result<(), String> {
         None | Some("demo") => {
             let opts = demo::Options::parse(args.get(1..).unwrap_or(&[]))?;
             demo::run(&opts)
+        }
+        Some("bounds") => {
+            let opts = bounds::Options::parse(args.get(1..).unwrap_or(&[]))?;
+            bounds::run(&opts)
         }
         Some("help" | "--help" | "-h") => {
             print!("{USAGE}");

@@ -42,7 +42,9 @@ pub fn bound_sphere<'py>(py: Python<'py>, points: &Any<'py>, method: &str) -> Py
 /// An oriented bounding box of points (see `isect.obb`).
 #[pyfunction]
 pub fn bound_obb<'py>(py: Python<'py>, points: &Any<'py>, method: &str) -> PyResult<Any<'py>> {
-    crate::twin!(points, |m, T, k| { k::bound::bound_obb(py, points, method) })
+    crate::twin!(points, |m, T, k| {
+        k::bound::bound_obb(py, points, method)
+    })
 }
 
 /// The convex hull of points (see `isect.convex_hull`).

@@ -145,11 +145,7 @@ pub fn bound_obb<'py>(py: Python<'py>, points: &Any<'py>, method: &str) -> Obj<'
     let b = build(py, points, |p| obb_of(p, m))?;
     tuple(
         py,
-        [
-            arr(py, v3(b.center)),
-            mat(py, b.axes)?,
-            arr(py, v3(b.half)),
-        ],
+        [arr(py, v3(b.center)), mat(py, b.axes)?, arr(py, v3(b.half))],
     )
 }
 
@@ -315,7 +311,10 @@ pub fn body(kind: &str, args: &Bound<'_, PyTuple>) -> PyResult<Body> {
         "kdop" => {
             let lo = input::<T>(&args.get_item(0)?, "bv")?;
             let hi = input::<T>(&args.get_item(1)?, "bv")?;
-            let (lo, hi) = (lo.rows(&[lo.shape().iter().product()])?, hi.rows(hi.shape())?);
+            let (lo, hi) = (
+                lo.rows(&[lo.shape().iter().product()])?,
+                hi.rows(hi.shape())?,
+            );
             if lo.data.len() != hi.data.len() {
                 return Err(value_error("bv: k-DOP min and max differ in length".into()));
             }
@@ -360,9 +359,11 @@ pub fn body(kind: &str, args: &Bound<'_, PyTuple>) -> PyResult<Body> {
                 .collect();
             let index: Vec<u32> = {
                 let x = args.get_item(4)?;
-                let x = x.extract::<numpy::PyReadonlyArray1<'_, u32>>().map_err(|_| {
-                    value_error("bv: input_index must be a (M,) uint32 array".into())
-                })?;
+                let x = x
+                    .extract::<numpy::PyReadonlyArray1<'_, u32>>()
+                    .map_err(|_| {
+                        value_error("bv: input_index must be a (M,) uint32 array".into())
+                    })?;
                 x.as_slice()
                     .map_err(|_| value_error("bv: input_index must be C-contiguous".into()))?
                     .to_vec()
@@ -372,7 +373,10 @@ pub fn body(kind: &str, args: &Bound<'_, PyTuple>) -> PyResult<Body> {
             }
             Ok(Body::Hull(Hull {
                 dim,
-                vertices: vs.chunks_exact(3).map(|c| Vec3::new(c[0], c[1], c[2])).collect(),
+                vertices: vs
+                    .chunks_exact(3)
+                    .map(|c| Vec3::new(c[0], c[1], c[2]))
+                    .collect(),
                 input_index: index,
                 faces,
                 planes,
