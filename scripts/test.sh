@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Runs every test of isect, Rust and Python, on a fresh machine: only cargo and python3 are
-# assumed. Creates .venv (maturin, numpy, pytest), builds the extension into it, and runs
+# assumed. Creates .venv (maturin, numpy, pytest; scipy and trimesh for the bounding-volume
+# tests), builds the extension into it, and runs
 # fmt, clippy, cargo test and pytest.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -17,6 +18,6 @@ if [ ! -x .venv/bin/python ]; then
   python3 -m venv .venv
 fi
 .venv/bin/python -m pip install -q --upgrade pip >/dev/null
-.venv/bin/python -m pip install -q "maturin>=1.5,<2" "numpy>=1.21" pytest
+.venv/bin/python -m pip install -q "maturin>=1.5,<2" "numpy>=1.21" pytest scipy trimesh
 (cd crates/isect-py && ../../.venv/bin/maturin develop --release -q)
 .venv/bin/python -m pytest -q crates/isect-py/tests

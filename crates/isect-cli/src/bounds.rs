@@ -167,11 +167,14 @@ enum Volume {
     Obb(Obb),
 }
 
+/// How a construction runs on a point set.
+type Build = Box<dyn Fn(&[Vec3]) -> Result<Volume, BoundError>>;
+
 /// A construction: its kind (for ratios), name and how to run it.
 struct Construction {
     kind: &'static str,
     name: String,
-    run: Box<dyn Fn(&[Vec3]) -> Result<Volume, BoundError>>,
+    run: Build,
 }
 
 fn kdop_measures<const N: usize>(p: &[Vec3]) -> Result<Volume, BoundError> {

@@ -149,7 +149,7 @@ impl View {
                 hi = [hi[0].max(x), hi[1].max(y)];
             }
         }
-        if !(lo[0] <= hi[0]) {
+        if lo[0].is_nan() || lo[0] > hi[0] {
             lo = [-1.0; 2];
             hi = [1.0; 2];
         }
@@ -194,7 +194,7 @@ impl Canvas {
         color: [u8; 3],
     ) {
         let area = (b.0 - a.0) * (c.1 - a.1) - (b.1 - a.1) * (c.0 - a.0);
-        if !(area.abs() > 1e-12) {
+        if area.is_nan() || area.abs() <= 1e-12 {
             return;
         }
         let x0 = a.0.min(b.0).min(c.0).floor().max(0.0) as usize;

@@ -6,6 +6,9 @@
 //! objects from the arrays returned here. Every construction runs with the GIL released; the
 //! library's errors (`BoundError`) become a `ValueError` that names `points`.
 
+// `as f64` is a conversion in the f32 twin and a no-op in the f64 one.
+#![allow(clippy::unnecessary_cast)]
+
 use super::m::bound::aabb::{aabb as aabb_of, kdop as kdop_of, KdopExtremes};
 use super::m::bound::hull::{quickhull, Hull};
 use super::m::bound::measure::{relative_hit_probability, Measure};
