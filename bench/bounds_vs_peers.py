@@ -100,12 +100,17 @@ def box_area(e) -> float:
 # Peers (each optional)
 # ---------------------------------------------------------------------------------------------
 
+VERSIONS: Dict[str, str] = {}
+
+
 def import_peers() -> Dict[str, Any]:
     peers: Dict[str, Any] = {}
     try:
+        import scipy
         import scipy.spatial
 
         peers["scipy"] = scipy.spatial
+        VERSIONS["scipy"] = scipy.__version__
     except ImportError:
         print("scipy: not installed; hull comparison skipped")
     try:
@@ -367,7 +372,7 @@ def main() -> int:
     nrot = 4 if a.quick else a.rotations
     peers = import_peers()
     print(f"isect {getattr(isect, '__version__', '')} from {Path(isect.__file__).parent}")
-    print("peers: " + ", ".join(f"{k} {getattr(v, '__version__', '')}" for k, v in peers.items()))
+    print("peers: " + ", ".join(f"{k} {VERSIONS.get(k) or getattr(v, '__version__', '')}" for k, v in peers.items()))
     print(f"threads: OMP={os.environ.get('OMP_NUM_THREADS')} OPENBLAS={os.environ.get('OPENBLAS_NUM_THREADS')}; "
           f"times are process CPU time; {len(names)} meshes, supplied + {nrot} rotations (seed {SEED})")
     rots = rotations(nrot)

@@ -11,9 +11,13 @@ if [ ! -x "$V/bin/python" ]; then
   python3 -m venv "$V"
 fi
 "$V/bin/python" -m pip install -q --upgrade pip >/dev/null
-"$V/bin/python" -m pip install -q "maturin>=1.5,<2" "numpy>=1.21" scipy trimesh
+"$V/bin/python" -m pip install -q "maturin>=1.5,<2" "numpy>=1.21" scipy trimesh networkx
 "$V/bin/python" -m pip install -q open3d \
   || echo "open3d: not installable here (no wheel for this Python/platform); the bench runs without it"
+if ! "$V/bin/python" -c "import open3d" >/dev/null 2>&1; then
+  echo "open3d: installed but not importable: $("$V/bin/python" -c "import open3d" 2>&1 | tail -1)"
+  echo "        (on Debian/Ubuntu it needs libusb: apt-get install libusb-1.0-0); the bench runs without it"
+fi
 "$V/bin/python" -m pip install -q cyminiball \
   || echo "cyminiball: not installable here; the bench runs without it"
 (cd crates/isect-py && VIRTUAL_ENV="$PWD/../../$V" "../../$V/bin/maturin" develop --release -q)
