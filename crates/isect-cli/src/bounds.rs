@@ -274,6 +274,28 @@ fn rotation(seed: u64) -> glam::Mat3 {
     glam::Mat3::from_quat(q.as_quat())
 }
 
+/// `writeln!` into a `String` (which cannot fail).
+macro_rules! outln {
+    ($buf:expr, $($arg:tt)*) => {{
+        use std::fmt::Write as _;
+        let _ = writeln!($buf, $($arg)*);
+    }};
+}
+
+/// Writes and clears `text` on stdout. A closed pipe (`isect bounds … | head`) ends the output
+/// quietly instead of panicking as `println!` would.
+fn emit(text: &mut String) -> Result<(), String> {
+    use std::io::Write;
+    let mut out = std::io::stdout().lock();
+    let r = out.write_all(text.as_bytes()).and_then(|_| out.flush());
+    text.clear();
+    match r {
+        Ok(()) => Ok(()),
+        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => std::process::exit(0),
+        Err(e) => Err(format!("writing to stdout: {e}")),
+    }
+}
+
 /// One row of the table.
 struct Row {
     kind: &'static str,
@@ -305,7 +327,9 @@ pub fn run(o: &Options) -> Result<(), String> {
         ));
     }
     let n = pts.len();
-    println!(
+    let mut text = String::new();
+    outln!(
+        text,
         "{}: {} vertices ({} referenced, {} unreferenced), {} triangles; f32, single thread",
         o.mesh.display(),
         mesh.vertices.len(),
@@ -313,6 +337,7 @@ pub fn run(o: &Options) -> Result<(), String> {
         mesh.unreferenced_count(),
         mesh.triangles.len()
     );
+    emit(&mut text)?;
     let cons = constructions();
     let budget = Duration::from_millis(50);
     let mut rows = Vec::new();
@@ -374,11 +399,19 @@ pub fn run(o: &Options) -> Result<(), String> {
     } else {
         String::new()
     };
-    println!(
+    outln!(
+        text,
         "{:<7} {:<17} {:>13} {:>13} {:>9} {:>9} {:>10} {:>9}{head_rot}",
-        "kind", "method", "volume", "area", "vol/best", "area/best", "ms", "ns/vert"
+        "kind",
+        "method",
+        "volume",
+        "area",
+        "vol/best",
+        "area/best",
+        "ms",
+        "ns/vert"
     );
-    println!("{}", "-".repeat(95 + head_rot.len()));
+    outln!(text, "{}", "-".repeat(95 + head_rot.len()));
     for r in &rows {
         let bv = best(&rows, r.kind, |r| r.volume);
         let ba = best(&rows, r.kind, |r| r.area);
@@ -399,7 +432,8 @@ pub fn run(o: &Options) -> Result<(), String> {
         } else {
             String::new()
         };
-        println!(
+        outln!(
+            text,
             "{:<7} {:<17} {:>13.6e} {:>13.6e} {:>9} {:>9} {:>10.3} {:>9.1}{rot}",
             r.kind,
             r.name,
@@ -412,11 +446,13 @@ pub fn run(o: &Options) -> Result<(), String> {
         );
     }
     if o.rotations > 0 {
-        println!(
+        outln!(
+            text,
             "rot mean / rot max: volume / best volume of the kind over the mesh as given and {} fixed random rotations",
             o.rotations
         );
     }
+    emit(&mut text)?;
     if let Some(out) = &o.png {
         let overlays = o
             .show
@@ -433,7 +469,8 @@ pub fn run(o: &Options) -> Result<(), String> {
             mesh.triangles.len()
         );
         render::render_png(&mesh, &overlays, &caption, out)?;
-        println!("wrote {}", out.display());
+        outln!(text, "wrote {}", out.display());
+        emit(&mut text)?;
     }
     Ok(())
 }
