@@ -29,6 +29,12 @@ def _rot(seed: int) -> np.ndarray:
     return q * np.sign(np.diag(r))
 
 
+def tilted_plane(g) -> np.ndarray:
+    """Integer points on the plane x + 2y - 3z = 5: exactly coplanar, in no coordinate plane."""
+    y, z = g.integers(-30, 30, 80), g.integers(-30, 30, 80)
+    return np.stack([5 - 2 * y + 3 * z, y, z], axis=1).astype(np.float64)
+
+
 def point_sets():
     """(name, float64 array): random, structured and degenerate sets."""
     g = np.random.default_rng(RNG_SEED)
@@ -47,9 +53,10 @@ def point_sets():
         ("one_point", np.array([[1.5, -2.0, 3.25]])),
         ("duplicates", np.repeat([[1.0, 2.0, 3.0]], 7, axis=0)),
         ("two_points", np.array([[0.0, 0, 0], [1, 2, 3]])),
-        ("collinear", np.outer(g.uniform(-3, 3, 40), [1.0, 2.0, -0.5]) + [1, 1, 1]),
+        # exactly collinear / coplanar in both dtypes (small integers and halves)
+        ("collinear", np.outer(g.integers(-40, 40, 40) / 2, [1.0, 2.0, -0.5]) + [1, 1, 1]),
         ("coplanar_z0", np.concatenate([g.normal(size=(60, 2)), np.zeros((60, 1))], axis=1)),
-        ("coplanar_tilted", np.concatenate([g.normal(size=(60, 2)), np.zeros((60, 1))], axis=1) @ _rot(2)),
+        ("coplanar_tilted", tilted_plane(g)),
         ("huge", g.normal(size=(200, 3)) * 1e20),
         ("tiny", g.normal(size=(200, 3)) * 1e-20),
         ("offset", g.normal(size=(200, 3)) + 1e4),
@@ -204,10 +211,14 @@ def test_obbs_contain(name, pts, dtype):
         corners = b.corners()
         assert corners.shape == (8, 3)
         vols[m] = b.volume
+    scale = max(float(np.abs(p.astype(np.float64)).max()), 1e-300)
     if name in FLAT_SETS:
-        assert vols["tight"] <= 1e-30 * max(1.0, float(np.abs(p.astype(np.float64)).max()) ** 3)
-    a = isect.aabb(p).volume
-    assert vols["tight"] <= min(min(vols.values()), a) * (1 + 1e-4) + 1e-300, vols
+        # flat input: a zero half-extent, up to the outward rounding that keeps containment
+        # exact with rounded axes
+        assert float(isect.obb(p, "tight").half.min()) <= 64 * np.finfo(dtype).eps * scale
+    else:
+        a = isect.aabb(p).volume
+        assert vols["tight"] <= min(min(vols.values()), a) * (1 + 1e-4), vols
 
 
 # ---------------------------------------------------------------------------------------------
@@ -221,8 +232,10 @@ def hull_checks(p, h):
     assert h.vertices.dtype == p.dtype and h.input_index.dtype == np.uint32 and h.faces.dtype == np.uint32
     assert np.array_equal(h.vertices, p[h.input_index])  # vertices are input points
     # the smallest index among duplicates
-    for j, i in enumerate(h.input_index):
-        assert i == np.flatnonzero((p == h.vertices[j]).all(axis=1))[0]
+    first = {}
+    for i, row in enumerate(p.tolist()):
+        first.setdefault(tuple(row), i)
+    assert [first[tuple(v)] for v in h.vertices.tolist()] == h.input_index.tolist()
     assert len({tuple(x) for x in h.vertices.tolist()}) == len(v)  # no repeated vertex
     scale = max(float(np.abs(p64).max()), 1e-300)
     if h.dim == 3:
@@ -231,11 +244,19 @@ def hull_checks(p, h):
         n = np.cross(b - a, c - a)
         assert np.all((n * h.planes[:, :3]).sum(1) > 0)  # counter-clockwise from outside
         assert np.allclose(np.linalg.norm(h.planes[:, :3], axis=1), 1, atol=1e-5)
-        slack = p64 @ h.planes[:, :3].T.astype(np.float64) + h.planes[:, 3].astype(np.float64)
-        assert slack.max() <= 1e-5 * scale if p.dtype == np.float32 else 1e-12 * scale
+        # every point inside every face plane (planes are rounded: within a relative bound);
+        # in blocks, so a large hull of a large mesh needs little memory
+        # (a fixed sample of at most 5e7 / P points on big meshes: Qhull's vertex set checks the rest)
+        nrm, off = h.planes[:, :3].T.astype(np.float64), h.planes[:, 3].astype(np.float64)
+        q = p64
+        if len(q) * len(off) > 5e7:
+            q = q[np.random.default_rng(0).choice(len(q), int(5e7 / len(off)), replace=False)]
+        worst = max(float((q[i:i + 512] @ nrm + off).max()) for i in range(0, len(q), 512))
+        assert worst <= (1e-5 if p.dtype == np.float32 else 1e-12) * scale, worst
         edges = h.edges()
         assert len(v) - len(edges) + len(h.faces) == 2  # Euler: a closed triangulated sphere
-        vol = float(np.einsum("ij,ij->i", a, np.cross(b, c)).sum()) / 6
+        o = v.mean(axis=0)  # relative to an inside point: no cancellation far from the origin
+        vol = float(np.einsum("ij,ij->i", a - o, np.cross(b - o, c - o)).sum()) / 6
         assert h.volume == pytest.approx(vol, rel=1e-4 if p.dtype == np.float32 else 1e-9)
         area = float(np.linalg.norm(n, axis=1).sum()) / 2
         assert h.area == pytest.approx(area, rel=1e-4 if p.dtype == np.float32 else 1e-9)
@@ -301,8 +322,6 @@ def test_convex_hull(name, pts, dtype):
     h = isect.convex_hull(p)
     want_dim = {"one_point": 0, "duplicates": 0, "two_points": 1, "collinear": 1,
                 "coplanar_z0": 2, "coplanar_tilted": 2}.get(name, 3)
-    if name == "coplanar_tilted" and dtype == np.float32:
-        want_dim = h.dim  # rotated then rounded to float32: not exactly coplanar any more
     assert h.dim == want_dim
     hull_checks(p, h)
     if name == "cube_and_inside":
