@@ -516,6 +516,7 @@ fn overlay(s: Show, pts: &[Vec3], volumes: &[(String, Volume)]) -> Result<Overla
     Ok(Overlay {
         label: s.label(),
         color,
+        thin: matches!(s, Show::Hull),
         segments,
         circles,
     })

@@ -19,6 +19,8 @@ pub struct Overlay {
     pub segments: Vec<(Vec3, Vec3)>,
     /// Spheres whose outline (the view-facing great circle) is drawn too.
     pub circles: Vec<(Vec3, f32)>,
+    /// Thin, translucent lines (for dense wireframes such as a hull's).
+    pub thin: bool,
 }
 
 /// Picture size (pixels) and the legend strip's height.
@@ -232,8 +234,9 @@ impl Canvas {
         }
     }
 
-    /// A segment, 2 px wide, with depth: opaque where in front of the mesh, faint behind it.
-    fn line(&mut self, a: (f32, f32, f32), b: (f32, f32, f32), color: [u8; 3]) {
+    /// A segment with depth: opaque where in front of the mesh, faint behind it; 2 px wide, or
+    /// 1 px and translucent when `thin`.
+    fn line(&mut self, a: (f32, f32, f32), b: (f32, f32, f32), color: [u8; 3], thin: bool) {
         let steps = ((b.0 - a.0).abs().max((b.1 - a.1).abs()).ceil() as usize).clamp(1, 20_000);
         for s in 0..=steps {
             let t = s as f32 / steps as f32;
@@ -249,8 +252,18 @@ impl Canvas {
             } else {
                 false
             };
-            let alpha = if hidden { 0.28 } else { 1.0 };
-            for (dx, dy) in [(0, 0), (1, 0), (0, 1), (1, 1)] {
+            let alpha = match (hidden, thin) {
+                (false, false) => 1.0,
+                (true, false) => 0.28,
+                (false, true) => 0.5,
+                (true, true) => 0.12,
+            };
+            let px: &[(isize, isize)] = if thin {
+                &[(0, 0)]
+            } else {
+                &[(0, 0), (1, 0), (0, 1), (1, 1)]
+            };
+            for (dx, dy) in px {
                 self.blend(xi + dx, yi + dy, color, alpha);
             }
         }
@@ -332,11 +345,11 @@ pub fn render_png(
     }
     for o in overlays {
         for (a, b) in &o.segments {
-            c.line(view.project(*a), view.project(*b), o.color);
+            c.line(view.project(*a), view.project(*b), o.color, o.thin);
         }
         for (center, r) in &o.circles {
             for (a, b) in circle(*center, view.right, view.up, *r, 128) {
-                c.line(view.project(a), view.project(b), o.color);
+                c.line(view.project(a), view.project(b), o.color, o.thin);
             }
         }
     }
