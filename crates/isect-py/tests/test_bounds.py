@@ -420,7 +420,8 @@ def test_trimesh_object_is_accepted(loaded):
     c, r2 = trimesh.nsphere.minimum_nsphere(ref)
     assert float(s.radius) == pytest.approx(float(r2), rel=1e-6)
     h = isect.convex_hull(t)
-    assert h.volume == pytest.approx(t.convex_hull.volume, rel=1e-9)
+    # (t.convex_hull would hull every vertex, the bunny's 1,113 unreferenced ones too)
+    assert h.volume == pytest.approx(trimesh.convex.convex_hull(ref).volume, rel=1e-9)
     assert isect.obb(t, "tight").volume <= trimesh.bounds.oriented_bounds(ref)[1].prod() * (1 + 1e-6)
 
 
