@@ -57,11 +57,12 @@ MIN_TIME = 0.05
 FLOOR_TEXT = {
     "welzl_exact": "welzl radius equals the exact minimal radius (trimesh / cyminiball) to 1e-6, every mesh and orientation",
     "fast_sphere": "fast sphere radius <= 1.10 x exact, max over meshes and orientations (assumed)",
-    "hull_vertices": "convex_hull has the same vertex count as Qhull wherever Qhull succeeds",
+    "hull_vertices": "convex_hull has the same vertex set as Qhull wherever Qhull succeeds (up to Qhull's merging of nearly coplanar facets)",
     "hull_volume": "convex_hull volume equals Qhull's to 1e-9 relative wherever Qhull succeeds",
     "hull_speed": "convex_hull no slower than scipy ConvexHull, mean time ratio over meshes (assumed)",
-    "hull_flat": "convex_hull returns the polygon (dim 2) on flat meshes, where Qhull fails",
-    "tight_volume": "tight OBB volume <= 1.01 x the tightest box by anyone, mean over meshes and orientations (assumed)",
+    "hull_flat": "convex_hull answers where Qhull fails: the polygon (dim 2) on the flat meshes as supplied",
+    "tight_volume": "tight OBB volume <= 1.01 x the tightest box by anyone, mean over solid meshes and orientations (assumed)",
+    "tight_area": "tight OBB area <= 1.02 x the least box area by anyone, mean over all meshes and orientations (assumed)",
     "tight_vs_o3d": "tight OBB at least as tight as Open3D minimal (volume ratio <= 1.0 + 1e-6) on every mesh (assumed)",
     "tight_speed": "tight OBB faster than Open3D minimal on every mesh (assumed)",
     "fast_obb": "fast OBB volume <= 1.25 x the tightest box, mean (assumed)",
@@ -221,8 +222,9 @@ def run_mesh(name: str, p0: np.ndarray, rots: List[np.ndarray], peers: Dict[str,
 
     # --- hull -------------------------------------------------------------------------------
     sp = peers.get("scipy")
-    hv, qv, ht, qt, vol_err, note = [], [], [], [], [], ""
-    for p in pts:
+    hv, qv, ht, qt, vol_err, notes = [], [], [], [], [], []
+    merged = []  # isect vertices Qhull dropped: their distance outside Qhull's hull / scale
+    for k, p in enumerate(pts):
         h, t = cpu_timed(lambda: isect.convex_hull(p))
         hv.append(len(h.vertices))
         ht.append(t)
@@ -231,22 +233,38 @@ def run_mesh(name: str, p0: np.ndarray, rots: List[np.ndarray], peers: Dict[str,
         try:
             q, tq = cpu_timed(lambda: sp.ConvexHull(p))
         except Exception as e:  # noqa: BLE001
-            note = f"Qhull failed ({type(e).__name__}: {str(e).split(chr(10))[0].strip()[:50]}); isect dim {h.dim}"
+            what = str(e).split(chr(10))[0].strip()[:40]
+            notes.append(f"orientation {k}: Qhull failed ({type(e).__name__}: {what}...); isect: dim {h.dim}, "
+                         f"{len(h.vertices)} vertices")
             qv.append(-1)
-            res.setdefault("hull_flat", []).append(h.dim == 2 if flat else h.dim == 3)
+            # flat as supplied: isect must give the polygon; a rotated flat mesh is only nearly
+            # flat after rounding, and isect's exact hull is then a (thin) solid
+            res.setdefault("hull_flat", []).append(h.dim == 2 if (flat and k == 0) else h.dim >= 2)
             continue
         qv.append(len(q.vertices))
         qt.append(tq)
         vol_err.append(abs(h.volume - q.volume) / q.volume)
+        ours = {tuple(x) for x in h.vertices.tolist()}
+        theirs = {tuple(x) for x in p[q.vertices].tolist()}
+        if ours != theirs:
+            scale = float(np.abs(p).max())
+            extra = np.array(sorted(ours - theirs), dtype=np.float64).reshape(-1, 3)
+            d = float((extra @ q.equations[:, :3].T + q.equations[:, 3]).max(axis=1).max()) / scale if len(extra) else 0.0
+            merged.append(d)
+            notes.append(f"orientation {k}: isect keeps {len(ours - theirs)} vertices Qhull drops (at most "
+                         f"{d:.1e} x scale outside Qhull's facets: Qhull merges nearly coplanar facets), "
+                         f"Qhull has {len(theirs - ours)} isect does not")
+            res.setdefault("hull_missing", []).append(len(theirs - ours))
     print(f"{'hull':<28} {'vertices':>10} {'Qhull':>8} {'ms':>9} {'Qhull ms':>9} {'Qhull/isect':>11}")
     tq_mean = np.mean(qt) if qt else float("nan")
     same = all(a == b for a, b in zip(hv, qv) if b >= 0)
     print(f"  isect convex_hull          {hv[0]:10d} {qv[0] if qv else -1:8d} {np.mean(ht) * 1e3:9.3f} {tq_mean * 1e3:9.3f} {tq_mean / np.mean(ht):11.2f}"
           f"  same count in {sum(a == b for a, b in zip(hv, qv))}/{len(qv)}; max vol rel err {max(vol_err) if vol_err else float('nan'):.1e}")
-    if note:
+    for note in notes:
         print(f"  note: {note}")
     if qt:
         res.setdefault("hull_same", []).append(same)
+        res.setdefault("hull_merged", []).extend(merged)
         res.setdefault("hull_vol", []).extend(vol_err)
         res.setdefault("hull_speed", []).append(tq_mean / np.mean(ht))
 
@@ -316,13 +334,20 @@ def run_mesh(name: str, p0: np.ndarray, rots: List[np.ndarray], peers: Dict[str,
         r = tt["open3d minimal"][0] / tight_t
         cmp.append(f"Open3D minimal {r:.1f}x")
         res.setdefault("tight_speed", []).append(r)
-        res.setdefault("tight_vs_o3d", []).append(vr["isect tight"][0] / vr["open3d minimal"][0])
+
     if tt.get("trimesh oriented_bounds"):
         cmp.append(f"trimesh {np.mean(tt['trimesh oriented_bounds']) / tight_t:.1f}x")
     if cmp:
         print(f"  isect tight is faster than: {', '.join(cmp)} (time ratio peer / tight)")
-    res.setdefault("tight_volume", []).extend(vr["isect tight"])
-    res.setdefault("fast_obb", []).extend(vr["isect fast"])
+    if flat:
+        print("  (flat mesh: every box has a zero or rounding-sized volume, so the volume ratios mean nothing; "
+              "compare areas; left out of the volume floors)")
+    else:
+        res.setdefault("tight_volume", []).extend(vr["isect tight"])
+        res.setdefault("fast_obb", []).extend(vr["isect fast"])
+        if "isect tight" in vr and vr.get("open3d minimal"):
+            res.setdefault("tight_vs_o3d_vol", []).append(vr["isect tight"][0] / vr["open3d minimal"][0])
+    res.setdefault("tight_area", []).extend(ar["isect tight"])
     res.setdefault("meshes", []).append(name)
 
 
@@ -338,7 +363,12 @@ def floors(res: Dict[str, Any]) -> None:
     f = res.get("fast_sphere", [])
     line("fast_sphere", (max(f) <= 1.10) if f else None, f"mean {np.mean(f):.4f}, max {max(f):.4f}" if f else "")
     s = res.get("hull_same", [])
-    line("hull_vertices", all(s) if s else None, f"{sum(s)}/{len(s)} meshes agree in every orientation")
+    mg, miss = res.get("hull_merged", []), res.get("hull_missing", [])
+    explained = not miss or max(miss) == 0
+    line("hull_vertices", (explained and (not mg or max(mg) <= 1e-12)) if s else None,
+         f"{sum(s)}/{len(s)} meshes agree in every orientation; where not, isect only keeps extra vertices "
+         f"within {max(mg) if mg else 0:.1e} x scale of Qhull's facets (Qhull's facet merging) and misses "
+         f"{max(miss) if miss else 0} of Qhull's")
     hv = res.get("hull_vol", [])
     line("hull_volume", (max(hv) <= 1e-9) if hv else None, f"max rel err {max(hv):.1e}" if hv else "")
     hs = res.get("hull_speed", [])
@@ -347,10 +377,12 @@ def floors(res: Dict[str, Any]) -> None:
     line("hull_flat", all(hf) if hf else None, f"{sum(hf)}/{len(hf)} Qhull failures answered by isect")
     tv = res.get("tight_volume", [])
     line("tight_volume", (np.mean(tv) <= 1.01) if tv else None, f"mean {np.mean(tv):.4f}, max {max(tv):.4f}" if tv else "")
-    to = res.get("tight_vs_o3d", [])
+    to = res.get("tight_vs_o3d_vol", [])
     line("tight_vs_o3d", (max(to) <= 1 + 1e-6) if to else None, f"max tight/open3d-minimal volume {max(to):.4f}" if to else "no Open3D")
     ts = res.get("tight_speed", [])
     line("tight_speed", (min(ts) >= 1.0) if ts else None, f"Open3D minimal / tight time: min {min(ts):.1f}x, mean {np.mean(ts):.1f}x" if ts else "no Open3D")
+    ta = res.get("tight_area", [])
+    line("tight_area", (np.mean(ta) <= 1.02) if ta else None, f"mean {np.mean(ta):.4f}, max {max(ta):.4f}" if ta else "")
     fo = res.get("fast_obb", [])
     line("fast_obb", (np.mean(fo) <= 1.25) if fo else None, f"mean {np.mean(fo):.4f}, max {max(fo):.4f}" if fo else "")
 
