@@ -77,7 +77,7 @@ pub fn quickhull(points: &[Vec3]) -> Result<Hull, BoundError> {
     if points.is_empty() {
         return Err(BoundError::Empty);
     }
-    if u32::try_from(points.len()).is_err() || points.len() == u32::MAX as usize {
+    if u32::try_from(points.len()).is_err() {
         return Err(BoundError::TooMany { got: points.len() });
     }
     let ctx = Ctx::new(points)?;
@@ -396,6 +396,59 @@ fn exponent(x: f64) -> i32 {
 // ---------------------------------------------------------------------------------------------
 // Exact predicates on the input, scaled by a power of two.
 
+/// Exact sign of `(d − a) · ((b − a) × (c − a))` in 128-bit integers when the twelve
+/// coordinates are integers of at most 40 bits over one common power of two (typical of
+/// `f32` data and of points exactly on a hull plane, where the float filter cannot decide);
+/// `None` otherwise. Differences take 41 bits, the triple products 123, their sum 126: no
+/// overflow.
+fn orient_int(a: [f64; 3], b: [f64; 3], c: [f64; 3], d: [f64; 3]) -> Option<i8> {
+    let xs = [
+        a[0], a[1], a[2], b[0], b[1], b[2], c[0], c[1], c[2], d[0], d[1], d[2],
+    ];
+    let mut m = [0i64; 12];
+    let mut e = [0i32; 12];
+    let (mut lo, mut hi) = (i32::MAX, i32::MIN);
+    for k in 0..12 {
+        let bits = xs[k].to_bits();
+        let be = ((bits >> 52) & 0x7ff) as i32;
+        let frac = (bits & ((1u64 << 52) - 1)) as i64;
+        let (mut mk, mut ek) = if be == 0 {
+            (frac, -1074)
+        } else {
+            (frac | (1i64 << 52), be - 1075)
+        };
+        if mk == 0 {
+            continue;
+        }
+        let tz = mk.trailing_zeros();
+        mk >>= tz;
+        ek += tz as i32;
+        lo = lo.min(ek);
+        hi = hi.max(ek + (64 - mk.leading_zeros() as i32));
+        m[k] = if bits >> 63 == 1 { -mk } else { mk };
+        e[k] = ek;
+    }
+    if lo == i32::MAX {
+        return Some(0);
+    }
+    if hi - lo > 40 {
+        return None;
+    }
+    let mut v = [0i64; 12];
+    for k in 0..12 {
+        if m[k] != 0 {
+            v[k] = m[k] << (e[k] - lo);
+        }
+    }
+    let w = |i: usize, j: usize| (v[i + j] - v[j]) as i128;
+    let (e1x, e1y, e1z) = (w(3, 0), w(3, 1), w(3, 2));
+    let (e2x, e2y, e2z) = (w(6, 0), w(6, 1), w(6, 2));
+    let (wx, wy, wz) = (w(9, 0), w(9, 1), w(9, 2));
+    let det =
+        wx * (e1y * e2z - e1z * e2y) + wy * (e1z * e2x - e1x * e2z) + wz * (e1x * e2y - e1y * e2x);
+    Some(det.signum() as i8)
+}
+
 /// The input in `f64`, scaled by an exact power of two so that every nonzero magnitude lies in
 /// `[1e-45, 1e45]` where possible (orientation signs do not change under positive scaling).
 /// There, the floating-point filter's error bound holds (no overflow, no underflow) and the
@@ -406,6 +459,8 @@ struct Ctx {
     robust: bool,
     /// Per-axis extent of the scaled points, rounded up.
     ext: [f64; 3],
+    /// Per-axis largest magnitude of the scaled points.
+    mag: [f64; 3],
     /// Diagonal of the scaled points' bounding box, rounded up.
     diam: f64,
     /// Multiplies scaled lengths back to input units (an exact power of two).
@@ -415,24 +470,30 @@ struct Ctx {
 impl Ctx {
     fn new(points: &[Vec3]) -> Result<Self, BoundError> {
         let mut p = Vec::with_capacity(points.len());
-        let mut max_abs = 0.0f64;
+        let (mut lo, mut hi) = ([f64::INFINITY; 3], [f64::NEG_INFINITY; 3]);
         let mut min_nz = f64::INFINITY;
         for (index, v) in points.iter().enumerate() {
             let q = super::super::to_f64x3(*v);
-            if !(q[0].is_finite() && q[1].is_finite() && q[2].is_finite()) {
+            if !(q[0].is_finite() & q[1].is_finite() & q[2].is_finite()) {
                 return Err(BoundError::NonFinite { index });
             }
-            for c in q {
-                let a = c.abs();
-                max_abs = max_abs.max(a);
-                if a > 0.0 && a < min_nz {
-                    min_nz = a;
-                }
+            for k in 0..3 {
+                lo[k] = lo[k].min(q[k]);
+                hi[k] = hi[k].max(q[k]);
+                let a = q[k].abs();
+                min_nz = min_nz.min(if a > 0.0 { a } else { f64::INFINITY });
             }
             p.push(q);
         }
+        let mut mag = [0.0f64; 3];
+        for k in 0..3 {
+            mag[k] = lo[k].abs().max(hi[k].abs());
+        }
+        let max_abs = mag[0].max(mag[1]).max(mag[2]);
+        // Scale by a power of two only when the magnitudes leave [1e-45, 1e45] (never for
+        // f32 input), centring them; rationals when even that does not fit.
         let (mut robust, mut scale) = (true, 1.0);
-        if max_abs > 0.0 {
+        if max_abs > 0.0 && !(max_abs <= 1e45 && min_nz >= 1e-45) {
             let k = -(exponent(max_abs) + exponent(min_nz)).div_euclid(2);
             if (-1022..=1023).contains(&k) {
                 scale = pow2(k);
@@ -446,12 +507,10 @@ impl Ctx {
             for q in &mut p {
                 *q = [q[0] * scale, q[1] * scale, q[2] * scale];
             }
-        }
-        let (mut lo, mut hi) = ([f64::INFINITY; 3], [f64::NEG_INFINITY; 3]);
-        for q in &p {
             for k in 0..3 {
-                lo[k] = lo[k].min(q[k]);
-                hi[k] = hi[k].max(q[k]);
+                lo[k] *= scale;
+                hi[k] *= scale;
+                mag[k] *= scale;
             }
         }
         let up = 1.0 + 4.0 * U;
@@ -465,6 +524,7 @@ impl Ctx {
             p,
             robust,
             ext,
+            mag,
             diam,
             unscale: 1.0 / scale,
         })
@@ -474,7 +534,9 @@ impl Ctx {
     /// the counter-clockwise triangle `a b c`, `-1` inside, `0` coplanar.
     fn orient(&self, a: usize, b: usize, c: usize, d: usize) -> i8 {
         let (a, b, c, d) = (self.p[a], self.p[b], self.p[c], self.p[d]);
-        if self.robust {
+        if let Some(s) = orient_int(a, b, c, d) {
+            s
+        } else if self.robust {
             -crate::exact::orient3d(a, b, c, d)
         } else {
             let q = |v: [f64; 3]| v.map(|x| rational(x).unwrap_or_default());
@@ -519,18 +581,23 @@ impl Ctx {
         let e1 = sub(self.p[b as usize], pa);
         let e2 = sub(self.p[c as usize], pa);
         let n = cross(e1, e2);
+        let off = dot(n, pa);
         let bound = if self.robust {
-            // Each of the six terms w_i e1_j e2_k of the determinant is computed with at most
-            // eight roundings (three differences, two products, one subtraction, two sums),
-            // so |s − S| ≤ γ₈ Σ|w_i| A_i with A_i = |e1_j e2_k| + |e1_k e2_j|, and |w_i| is at
-            // most the extent on axis i. 10u covers γ₈ and the rounding of this bound; no
-            // underflow or overflow occurs in the scaled range.
+            // With A_i = |e1_j e2_k| + |e1_k e2_j|: the computed normal is within 4.1u A_i of
+            // the exact cross product on each axis (two roundings of the differences, one
+            // product, one subtraction), which moves s by at most 4.1u Σ A_i ext_i; the dot
+            // products and the final subtraction round by at most 4.1u Σ |n_i| (|q_i| + |a_i|)
+            // with |n_i| ≤ A_i and |q_i| ≤ mag_i. 5u covers both and the rounding of this
+            // bound; nothing overflows or underflows in the scaled range.
             let m = abs_cross(e1, e2);
-            10.0 * U * (self.ext[0] * m[0] + self.ext[1] * m[1] + self.ext[2] * m[2])
+            5.0 * U
+                * (m[0] * (self.ext[0] + self.mag[0] + pa[0].abs())
+                    + m[1] * (self.ext[1] + self.mag[1] + pa[1].abs())
+                    + m[2] * (self.ext[2] + self.mag[2] + pa[2].abs()))
         } else {
             f64::INFINITY
         };
-        FacePlane { a: pa, n, bound }
+        FacePlane { n, off, bound }
     }
 
     /// Exact side of point `p` against the face with record `pl` and vertices `v`, and the
@@ -633,21 +700,19 @@ impl Ctx {
     }
 }
 
-/// A face's filter record: `s = (p − a) · n` with `n = (b − a) × (c − a)` in floats; the sign
-/// of `s` is the exact side when `|s| > bound`.
+/// A face's filter record: `s = n · p − off` with `n = (b − a) × (c − a)` and `off = n · a`
+/// in floats; the sign of `s` is the exact side when `|s| > bound`.
 #[derive(Clone, Copy, Debug)]
 struct FacePlane {
-    a: [f64; 3],
     n: [f64; 3],
+    off: f64,
     bound: f64,
 }
 
 impl FacePlane {
     #[inline(always)]
     fn eval(&self, q: &[f64; 3]) -> f64 {
-        (q[0] - self.a[0]) * self.n[0]
-            + (q[1] - self.a[1]) * self.n[1]
-            + (q[2] - self.a[2]) * self.n[2]
+        q[0] * self.n[0] + q[1] * self.n[1] + q[2] * self.n[2] - self.off
     }
 }
 
@@ -704,26 +769,22 @@ fn flat_hull(ctx: &Ctx, points: &[Vec3], tri: [usize; 3]) -> Result<Hull, BoundE
     let faces: Vec<[u32; 3]> = (1..m.saturating_sub(1) as u32)
         .map(|t| [0, t, t + 1])
         .collect();
-    // Supporting plane from the best-shaped fan triangle (counter-clockwise, so its normal
-    // points to the side the polygon is counter-clockwise from).
-    let v64: Vec<[f64; 3]> = vertices
-        .iter()
-        .map(|v| super::super::to_f64x3(*v))
-        .collect();
-    let mut nrm = [0.0; 3];
-    let mut best = -1.0;
-    for f in &faces {
-        let (a, b, c) = (v64[f[0] as usize], v64[f[1] as usize], v64[f[2] as usize]);
-        let n = unit_cross(sub(b, a), sub(c, a));
-        // Prefer the triangle with the largest area (relative, on rescaled data).
-        let w = norm(cross(sub(b, a), sub(c, a)));
-        if w > best || best < 0.0 {
-            best = w;
-            nrm = n;
-        }
-    }
+    // Supporting plane: the exact normal of the input triangle i0 i1 i2, turned to the side
+    // from which the polygon (counter-clockwise in the projection along +k) is
+    // counter-clockwise, rounded; through i0 up to rounding.
+    let sigma = ctx.orient2(i0, i1, i2, k) as f64;
+    let nrm = ctx
+        .exact_normal(i0 as u32, i1 as u32, i2 as u32)
+        .unwrap_or_else(|| {
+            let p = |i: usize| super::super::to_f64x3(points[i]);
+            unit_cross(sub(p(i1), p(i0)), sub(p(i2), p(i0)))
+        });
+    let nrm = nrm.map(|x| x * sigma);
     let normal = Vec3::new(nrm[0] as Real, nrm[1] as Real, nrm[2] as Real);
-    let d = -(dot(super::super::to_f64x3(normal), v64[0]));
+    let d = -(dot(
+        super::super::to_f64x3(normal),
+        super::super::to_f64x3(points[i0]),
+    ));
     if !(d as Real).is_finite() {
         return Err(BoundError::Overflow {
             precision: precision_name(),
@@ -913,7 +974,10 @@ impl<'c> Quickhull<'c> {
     }
 
     fn run(&mut self) -> Result<(), BoundError> {
-        while let Some(f0) = self.todo.pop() {
+        let mut at = 0;
+        while at < self.todo.len() {
+            let f0 = self.todo[at];
+            at += 1;
             let face0 = self.faces[f0 as usize];
             if !face0.alive || face0.head == NONE {
                 continue;
