@@ -505,7 +505,10 @@ def test_results_are_frozen_and_read_only():
                 with pytest.raises(ValueError):
                     x[...] = 0
         assert isinstance(bv, isect.BoundingVolume)
-        assert (isect.volume(bv), isect.area(bv), isect.mean_width(bv)) == (bv.volume, bv.area, bv.mean_width)
+        # (approx: the library's polytope mean width sums edges in HashMap order, which varies
+        # between calls in the last ulps)
+        assert (isect.volume(bv), isect.area(bv), isect.mean_width(bv)) == pytest.approx(
+            (bv.volume, bv.area, bv.mean_width), rel=1e-12)
 
 
 def test_measure_errors():
