@@ -4,7 +4,7 @@
 //! The mesh is read by `isect_io::load`; the constructions bound its referenced vertices
 //! (`TriMesh::referenced_points_f32`) in the `f32` twin. For each construction the table gives
 //! its volume and surface area, their ratios to the tightest volume *of its kind* found in the
-//! run (boxes: the AABB and every OBB; k-DOPs; spheres; the hull), and the CPU time per call
+//! run (boxes: the AABB and every OBB; k-DOPs; spheres; the hull), and the wall time per call
 //! (single thread, repeated until 50 ms have passed) in ms and ns per vertex. With
 //! `--rotations N` the constructions also run on N fixed random rotations of the mesh and the
 //! table adds the mean and worst volume ratio over the 1 + N orientations: AABBs and k-DOPs
