@@ -25,7 +25,11 @@ run once), with OMP / OpenBLAS / MKL threads set to 1; "ns/v" is nanoseconds per
   depend on the orientation, so its box also counts as a candidate "tightest" in the rotated
   copies (its volume and area, not re-timed).
 
-At the end, FLOORS are checked and printed as PASS/FAIL.
+At the end the issue's FLOORS are checked and printed as PASS/FAIL with the measured numbers,
+followed by a per-mesh summary table. "Per mesh" times are the mean over that mesh's
+orientations; the ratio floors ("mean", "max") are over every mesh and orientation. Times
+include the Python call (argument checks, copies); the fixed per-call cost measured on 8 points
+is printed once for reference, never subtracted.
 """
 
 from __future__ import annotations
@@ -50,22 +54,36 @@ import isect  # noqa: E402
 SEED = 20240611
 MIN_TIME = 0.05
 
-# The floors checked at the end. EDIT HERE when the issue's numbers change: (name, check
-# function over the collected results, description). The helper that wrote this bench did
-# not have the issue text; these are the ones its brief implies, marked (assumed) where the
-# number is a guess.
+# The floors checked at the end: the issue's numbers. EDIT HERE when they change.
+WELZL_NSV = 10.0            # exact sphere (welzl): ns per vertex, every mesh
+FAST_SPHERE_MEAN = 1.002    # fast sphere radius / exact: mean over meshes and orientations
+FAST_SPHERE_MAX = 1.01      # ... and max
+FAST_SPHERE_NSV = 15.0      # ... at ns per vertex, every mesh
+HULL_VS_QHULL = 1.5         # convex_hull time / Qhull time, on each of HULL_MESHES
+HULL_MESHES = ["stanford-bunny.obj", "horse.ply", "ogre.obj", "igea.ply"]
+FAST_OBB_MEAN = 1.04        # fast OBB area / least area by anyone: mean over meshes and orientations
+FAST_OBB_MAX = 1.12         # ... and max
+FAST_OBB_NSV = 25.0         # ... at ns per vertex, every mesh
+TIGHT_VS_O3D = 1.001        # tight OBB volume and area / Open3D minimal's, every non-flat mesh
+TIGHT_O3D_SPEED = 100.0     # Open3D minimal time / tight time, every mesh
+TIGHT_TM_SPEED = 1.0        # trimesh oriented_bounds time / tight time, every mesh (strictly faster)
+BUNNY = "stanford-bunny.obj"
+
 FLOOR_TEXT = {
     "welzl_exact": "welzl radius equals the exact minimal radius (trimesh / cyminiball) to 1e-6, every mesh and orientation",
-    "fast_sphere": "fast sphere radius <= 1.10 x exact, max over meshes and orientations (assumed)",
+    "welzl_speed": f"exact sphere (welzl) <= {WELZL_NSV:g} ns per vertex, every mesh",
+    "fast_sphere": f"fast sphere radius / exact: mean <= {FAST_SPHERE_MEAN:g} and max <= {FAST_SPHERE_MAX:g} over all meshes and orientations",
+    "fast_sphere_speed": f"fast sphere <= {FAST_SPHERE_NSV:g} ns per vertex, every mesh",
     "hull_vertices": "convex_hull has the same vertex set as Qhull wherever Qhull succeeds (up to Qhull's merging of nearly coplanar facets)",
     "hull_volume": "convex_hull volume equals Qhull's to 1e-9 relative wherever Qhull succeeds",
-    "hull_speed": "convex_hull no slower than scipy ConvexHull, mean time ratio over meshes (assumed)",
+    "hull_speed": f"convex_hull time <= {HULL_VS_QHULL:g} x scipy ConvexHull (Qhull) on each of bunny, horse, ogre, igea",
     "hull_flat": "convex_hull answers where Qhull fails: the polygon (dim 2) on the flat meshes as supplied",
-    "tight_volume": "tight OBB volume <= 1.01 x the tightest box by anyone, mean over solid meshes and orientations (assumed)",
-    "tight_area": "tight OBB area <= 1.02 x the least box area by anyone, mean over all meshes and orientations (assumed)",
-    "tight_vs_o3d": "tight OBB at least as tight as Open3D minimal (volume ratio <= 1.0 + 1e-6) on every mesh (assumed)",
-    "tight_speed": "tight OBB faster than Open3D minimal on every mesh (assumed)",
-    "fast_obb": "fast OBB volume <= 1.25 x the tightest box, mean (assumed)",
+    "fast_obb": f"fast OBB area / least area by anyone: mean <= {FAST_OBB_MEAN:g} and max <= {FAST_OBB_MAX:g} over all meshes and orientations",
+    "fast_obb_speed": f"fast OBB <= {FAST_OBB_NSV:g} ns per vertex, every mesh",
+    "tight_vs_o3d": f"tight OBB volume and area <= {TIGHT_VS_O3D:g} x Open3D minimal's, every non-flat mesh, every orientation "
+                    "(Open3D's box from the supplied orientation, rotated)",
+    "tight_speed": f"tight OBB >= {TIGHT_O3D_SPEED:g}x faster than Open3D minimal, every mesh",
+    "tight_vs_trimesh": "tight OBB faster than trimesh bounds.oriented_bounds, every mesh",
 }
 
 
@@ -175,6 +193,7 @@ def run_mesh(name: str, p0: np.ndarray, rots: List[np.ndarray], peers: Dict[str,
     n = len(p0)
     print(f"\n=== {name}: {n} referenced vertices, {len(rots)} orientations (supplied + {len(rots) - 1} rotations)")
     flat = bool(np.ptp(p0[:, 2]) == 0 or np.ptp(p0[:, 0]) == 0 or np.ptp(p0[:, 1]) == 0)
+    pm: Dict[str, Any] = {"name": name, "n": n, "flat": flat}  # this mesh's row of the summary
     pts = [np.ascontiguousarray(p0 @ r.T) for r in rots]
     pts[0] = np.ascontiguousarray(p0)
 
@@ -219,10 +238,20 @@ def run_mesh(name: str, p0: np.ndarray, rots: List[np.ndarray], peers: Dict[str,
                   f"  (welzl {np.mean(peer_time[peer]) / w:6.2f}x faster)")
             res.setdefault("welzl_vs_peer", []).extend(abs(x - 1) for x in peer_ratio[peer])
     res.setdefault("fast_sphere", []).extend(sph_ratio["fast"])
+    res.setdefault("ritter_sphere", []).extend(sph_ratio["ritter"])
+    pm["welzl_nsv"] = float(np.mean(sph_time["welzl"])) / n * 1e9
+    pm["welzl_nsv_worst"] = float(np.max(sph_time["welzl"])) / n * 1e9
+    pm["fast_nsv"] = float(np.mean(sph_time["fast"])) / n * 1e9
+    pm["fast_r"] = stats(sph_ratio["fast"])
+    pm["welzl_ms0"] = sph_time["welzl"][0] * 1e3
+    if peer_time["trimesh"]:
+        pm["trimesh_sphere_ms0"] = peer_time["trimesh"][0] * 1e3
+        pm["trimesh_sphere_ms"] = float(np.mean(peer_time["trimesh"])) * 1e3
 
     # --- hull -------------------------------------------------------------------------------
     sp = peers.get("scipy")
     hv, qv, ht, qt, vol_err, notes = [], [], [], [], [], []
+    ht_ok = []  # isect's times in the orientations where Qhull succeeded (for the time ratio)
     merged = []  # isect vertices Qhull dropped: their distance outside Qhull's hull / scale
     for k, p in enumerate(pts):
         h, t = cpu_timed(lambda: isect.convex_hull(p))
@@ -243,6 +272,7 @@ def run_mesh(name: str, p0: np.ndarray, rots: List[np.ndarray], peers: Dict[str,
             continue
         qv.append(len(q.vertices))
         qt.append(tq)
+        ht_ok.append(t)
         vol_err.append(abs(h.volume - q.volume) / q.volume)
         ours = {tuple(x) for x in h.vertices.tolist()}
         theirs = {tuple(x) for x in p[q.vertices].tolist()}
@@ -266,7 +296,9 @@ def run_mesh(name: str, p0: np.ndarray, rots: List[np.ndarray], peers: Dict[str,
         res.setdefault("hull_same", []).append(same)
         res.setdefault("hull_merged", []).extend(merged)
         res.setdefault("hull_vol", []).extend(vol_err)
-        res.setdefault("hull_speed", []).append(tq_mean / np.mean(ht))
+        pm["hull_ratio"] = float(np.mean(ht_ok) / tq_mean)  # isect / Qhull, same orientations
+        pm["hull_ms"] = float(np.mean(ht_ok)) * 1e3
+        pm["qhull_ms"] = float(tq_mean) * 1e3
 
     # --- OBBs -------------------------------------------------------------------------------
     o3d = peers.get("open3d")
@@ -281,12 +313,14 @@ def run_mesh(name: str, p0: np.ndarray, rots: List[np.ndarray], peers: Dict[str,
     tt: Dict[str, List[float]] = {m: [] for m in methods}
     fails: Dict[str, str] = {}
     o3d_min: Optional[Tuple[float, float]] = None
+    tight_boxes: List[Tuple[float, float]] = []  # (volume, area) of isect tight per orientation
     for k, p in enumerate(pts):
         got: Dict[str, Tuple[float, float]] = {}
         for m in OBBS:
             b, t = cpu_timed(lambda: isect.obb(p, m))
             got[f"isect {m}"] = (b.volume, b.area)
             tt[f"isect {m}"].append(t)
+        tight_boxes.append(got["isect tight"])
         if tm and "trimesh oriented_bounds" not in fails:
             try:
                 with warnings.catch_warnings():
@@ -328,40 +362,78 @@ def run_mesh(name: str, p0: np.ndarray, rots: List[np.ndarray], peers: Dict[str,
         ts = f"{np.mean(tt[m]) / n * 1e9:11.1f}" if tt[m] else f"{'(once)':>11}"
         once = "  (supplied orientation only; its box reused as a candidate)" if m == "open3d minimal" else ""
         print(f"  {m:<26} {v[0]:13.4f} {v[1]:8.4f} {a[0]:14.4f} {a[1]:8.4f} {ts}{once}")
-    tight_t = np.mean(tt["isect tight"])
+    tight_t = float(np.mean(tt["isect tight"]))
     cmp = []
     if tt.get("open3d minimal"):
-        r = tt["open3d minimal"][0] / tight_t
-        cmp.append(f"Open3D minimal {r:.1f}x")
-        res.setdefault("tight_speed", []).append(r)
-
+        # Open3D minimal ran once, on the supplied orientation: against tight on that same input,
+        # and against tight's mean over all orientations; the floor takes the smaller ratio
+        t_o3d = tt["open3d minimal"][0]
+        r_sup, r_mean = t_o3d / tt["isect tight"][0], t_o3d / tight_t
+        pm["o3d_speed"] = min(r_sup, r_mean)
+        pm["o3d_ms"] = t_o3d * 1e3
+        cmp.append(f"Open3D minimal {r_sup:.1f}x (supplied orientation; {r_mean:.1f}x against tight's mean time)")
     if tt.get("trimesh oriented_bounds"):
-        cmp.append(f"trimesh {np.mean(tt['trimesh oriented_bounds']) / tight_t:.1f}x")
+        k_tm = len(tt["trimesh oriented_bounds"])  # same orientations for both
+        r_tm = float(np.mean(tt["trimesh oriented_bounds"]) / np.mean(tt["isect tight"][:k_tm]))
+        pm["tm_speed"] = r_tm
+        cmp.append(f"trimesh {r_tm:.1f}x")
     if cmp:
         print(f"  isect tight is faster than: {', '.join(cmp)} (time ratio peer / tight)")
+    if o3d_min is not None and not flat:
+        v3, a3 = o3d_min
+        vq = [v / v3 for v, _ in tight_boxes]
+        aq = [a / a3 for _, a in tight_boxes]
+        pm["tight_o3d"] = (vq[0], aq[0], max(vq), max(aq))
+        print(f"  isect tight / Open3D minimal: volume {vq[0]:.6f}, area {aq[0]:.6f} (supplied); "
+              f"max over orientations volume {max(vq):.6f}, area {max(aq):.6f}")
     if flat:
         print("  (flat mesh: every box has a zero or rounding-sized volume, so the volume ratios mean nothing; "
-              "compare areas; left out of the volume floors)")
-    else:
-        res.setdefault("tight_volume", []).extend(vr["isect tight"])
-        res.setdefault("fast_obb", []).extend(vr["isect fast"])
-        if "isect tight" in vr and vr.get("open3d minimal"):
-            res.setdefault("tight_vs_o3d_vol", []).append(vr["isect tight"][0] / vr["open3d minimal"][0])
-    res.setdefault("tight_area", []).extend(ar["isect tight"])
+              "compare areas; left out of the tight-vs-Open3D floor)")
+    res.setdefault("fast_obb_area", []).extend(ar["isect fast"])
+    res.setdefault("dito14_area", []).extend(ar["isect dito14"])
+    res.setdefault("pca_area", []).extend(ar["isect pca"])
+    pm["fobb_nsv"] = float(np.mean(tt["isect fast"])) / n * 1e9
+    pm["fobb_area"] = stats(ar["isect fast"])
+    pm["tight_ms"] = tight_t * 1e3
+    res.setdefault("per_mesh", []).append(pm)
     res.setdefault("meshes", []).append(name)
 
 
 def floors(res: Dict[str, Any]) -> None:
     print("\n=== floors")
+    rows: List[Dict[str, Any]] = res.get("per_mesh", [])
+    by = {r["name"]: r for r in rows}
 
     def line(key: str, ok: Optional[bool], value: str) -> None:
         verdict = "n/a " if ok is None else ("PASS" if ok else "FAIL")
         print(f"{verdict}  {FLOOR_TEXT[key]}: {value}")
 
+    def worst(field: str) -> Tuple[float, str]:
+        r = max(rows, key=lambda r: r[field])
+        return r[field], r["name"]
+
+    # --- spheres
     w = res.get("welzl_vs_peer", [])
     line("welzl_exact", (max(w) <= 1e-6) if w else None, f"max |welzl/peer - 1| = {max(w):.1e}" if w else "no peer")
+    if rows:
+        mx, at = worst("welzl_nsv")
+        over = [r["name"] for r in rows if r["welzl_nsv"] > WELZL_NSV]
+        bn = by.get(BUNNY)
+        bunny = (f"; bunny {bn['welzl_nsv']:.2f} ns/v ({bn['welzl_ms0']:.3f} ms as supplied; trimesh minimum_nsphere "
+                 f"{bn['trimesh_sphere_ms0']:.1f} ms)" if bn and "trimesh_sphere_ms0" in bn else
+                 (f"; bunny {bn['welzl_nsv']:.2f} ns/v (trimesh not run)" if bn else "; bunny not in this run"))
+        line("welzl_speed", not over, f"max {mx:.2f} ns/v ({at}){bunny}" + (f"; over {WELZL_NSV:g} on: {', '.join(over)}" if over else ""))
     f = res.get("fast_sphere", [])
-    line("fast_sphere", (max(f) <= 1.10) if f else None, f"mean {np.mean(f):.4f}, max {max(f):.4f}" if f else "")
+    rt = res.get("ritter_sphere", [])
+    line("fast_sphere", (np.mean(f) <= FAST_SPHERE_MEAN and max(f) <= FAST_SPHERE_MAX) if f else None,
+         (f"mean {np.mean(f):.5f}, max {max(f):.5f} over {len(f)} mesh-orientations (Ritter: mean {np.mean(rt):.5f}, "
+          f"max {max(rt):.5f})") if f else "")
+    if rows:
+        mx, at = worst("fast_nsv")
+        over = [r["name"] for r in rows if r["fast_nsv"] > FAST_SPHERE_NSV]
+        line("fast_sphere_speed", not over, f"max {mx:.2f} ns/v ({at})" + (f"; over {FAST_SPHERE_NSV:g} on: {', '.join(over)}" if over else ""))
+
+    # --- hulls
     s = res.get("hull_same", [])
     mg, miss = res.get("hull_merged", []), res.get("hull_missing", [])
     explained = not miss or max(miss) == 0
@@ -371,20 +443,107 @@ def floors(res: Dict[str, Any]) -> None:
          f"{max(miss) if miss else 0} of Qhull's")
     hv = res.get("hull_vol", [])
     line("hull_volume", (max(hv) <= 1e-9) if hv else None, f"max rel err {max(hv):.1e}" if hv else "")
-    hs = res.get("hull_speed", [])
-    line("hull_speed", (np.mean(hs) >= 1.0) if hs else None, f"Qhull/isect time mean {np.mean(hs):.2f}x, min {min(hs):.2f}x" if hs else "")
+    parts, ok_h, missing = [], True, []
+    for m in HULL_MESHES:
+        if m not in by or "hull_ratio" not in by[m]:
+            missing.append(m)
+            continue
+        r = by[m]["hull_ratio"]
+        ok_h = ok_h and r <= HULL_VS_QHULL
+        parts.append(f"{m.split('.')[0]} {r:.3f}")
+    line("hull_speed", (ok_h if not missing else (False if not ok_h else None)) if parts or missing else None,
+         "isect/Qhull time " + ", ".join(parts) + (f"; not measured: {', '.join(missing)}" if missing else ""))
     hf = res.get("hull_flat", [])
     line("hull_flat", all(hf) if hf else None, f"{sum(hf)}/{len(hf)} Qhull failures answered by isect")
-    tv = res.get("tight_volume", [])
-    line("tight_volume", (np.mean(tv) <= 1.01) if tv else None, f"mean {np.mean(tv):.4f}, max {max(tv):.4f}" if tv else "")
-    to = res.get("tight_vs_o3d_vol", [])
-    line("tight_vs_o3d", (max(to) <= 1 + 1e-6) if to else None, f"max tight/open3d-minimal volume {max(to):.4f}" if to else "no Open3D")
-    ts = res.get("tight_speed", [])
-    line("tight_speed", (min(ts) >= 1.0) if ts else None, f"Open3D minimal / tight time: min {min(ts):.1f}x, mean {np.mean(ts):.1f}x" if ts else "no Open3D")
-    ta = res.get("tight_area", [])
-    line("tight_area", (np.mean(ta) <= 1.02) if ta else None, f"mean {np.mean(ta):.4f}, max {max(ta):.4f}" if ta else "")
-    fo = res.get("fast_obb", [])
-    line("fast_obb", (np.mean(fo) <= 1.25) if fo else None, f"mean {np.mean(fo):.4f}, max {max(fo):.4f}" if fo else "")
+
+    # --- OBBs
+    fo = res.get("fast_obb_area", [])
+    dt, pc = res.get("dito14_area", []), res.get("pca_area", [])
+    line("fast_obb", (np.mean(fo) <= FAST_OBB_MEAN and max(fo) <= FAST_OBB_MAX) if fo else None,
+         (f"mean {np.mean(fo):.4f}, max {max(fo):.4f} over {len(fo)} mesh-orientations (DiTO-14: mean {np.mean(dt):.4f}, "
+          f"max {max(dt):.4f}; PCA: mean {np.mean(pc):.4f}, max {max(pc):.4f})") if fo else "")
+    if rows:
+        mx, at = worst("fobb_nsv")
+        over = [r["name"] for r in rows if r["fobb_nsv"] > FAST_OBB_NSV]
+        line("fast_obb_speed", not over, f"max {mx:.2f} ns/v ({at})" + (f"; over {FAST_OBB_NSV:g} on: {', '.join(over)}" if over else ""))
+    solid = [r for r in rows if not r["flat"]]
+    have = [r for r in solid if "tight_o3d" in r]
+    unchecked = [r["name"] for r in solid if "tight_o3d" not in r]
+    if have:
+        bad = [r["name"] for r in have if max(r["tight_o3d"][2], r["tight_o3d"][3]) > TIGHT_VS_O3D]
+        vmax = max(have, key=lambda r: r["tight_o3d"][2])
+        amax = max(have, key=lambda r: r["tight_o3d"][3])
+        line("tight_vs_o3d", False if bad else (None if unchecked else True),
+             f"max volume ratio {vmax['tight_o3d'][2]:.6f} ({vmax['name']}), max area ratio {amax['tight_o3d'][3]:.6f} "
+             f"({amax['name']}) over {len(have)} meshes; supplied orientation only: max volume "
+             f"{max(r['tight_o3d'][0] for r in have):.6f}, area {max(r['tight_o3d'][1] for r in have):.6f}"
+             + (f"; over {TIGHT_VS_O3D:g} on: {', '.join(bad)}" if bad else "")
+             + (f"; no Open3D result on: {', '.join(unchecked)}" if unchecked else ""))
+    else:
+        line("tight_vs_o3d", None, "no Open3D minimal result")
+    sp = [r for r in rows if "o3d_speed" in r]
+    if sp:
+        slow = [r for r in sp if r["o3d_speed"] < TIGHT_O3D_SPEED]
+        none = [r["name"] for r in rows if "o3d_speed" not in r]
+        line("tight_speed", not slow,
+             "Open3D minimal / tight time: " + ", ".join(f"{r['name'].split('.')[0]} {r['o3d_speed']:.0f}x" for r in sp)
+             + (f"; Open3D failed (no time) on: {', '.join(none)}" if none else ""))
+        if slow:
+            print(f"FAIL  tight OBB below {TIGHT_O3D_SPEED:g}x Open3D minimal on: "
+                  + ", ".join(f"{r['name']} ({r['o3d_speed']:.1f}x)" for r in slow))
+    else:
+        line("tight_speed", None, "no Open3D minimal result")
+    tms = [r for r in rows if "tm_speed" in r]
+    if tms:
+        slow = [r["name"] for r in tms if r["tm_speed"] <= TIGHT_TM_SPEED]
+        none = [r["name"] for r in rows if "tm_speed" not in r]
+        mn = min(tms, key=lambda r: r["tm_speed"])
+        line("tight_vs_trimesh", not slow,
+             f"trimesh / tight time min {mn['tm_speed']:.2f}x ({mn['name']}), mean {np.mean([r['tm_speed'] for r in tms]):.2f}x"
+             + (f"; not faster on: {', '.join(slow)}" if slow else "") + (f"; trimesh failed on: {', '.join(none)}" if none else ""))
+    else:
+        line("tight_vs_trimesh", None, "no trimesh result")
+
+
+def summary(res: Dict[str, Any]) -> None:
+    rows: List[Dict[str, Any]] = res.get("per_mesh", [])
+    if not rows:
+        return
+    print("\n=== per-mesh summary (times: mean over orientations; ratios: mean / max over orientations; "
+          "tight/O3D: max over orientations against Open3D's supplied-orientation box)")
+    hdr = (f"{'mesh':<20} {'verts':>7} {'welzl':>6} {'fast':>6} {'fast sphere r':>15} {'hull/':>6} {'fastOBB':>7} "
+           f"{'fast OBB area':>15} {'tight/O3D':>9} {'tight/O3D':>9} {'O3D/':>7} {'trimesh/':>8}")
+    sub = (f"{'':<20} {'':>7} {'ns/v':>6} {'ns/v':>6} {'mean':>7} {'max':>7} {'Qhull':>6} {'ns/v':>7} "
+           f"{'mean':>7} {'max':>7} {'volume':>9} {'area':>9} {'tight':>7} {'tight':>8}")
+    print(hdr)
+    print(sub)
+
+    def g(r: Dict[str, Any], k: str, fmt: str, w: int, i: Optional[int] = None) -> str:
+        if k not in r:
+            return f"{'-':>{w}}"
+        v = r[k] if i is None else r[k][i]
+        return f"{v:{w}{fmt}}"
+
+    for r in rows:
+        print(f"{r['name']:<20} {r['n']:7d} {g(r, 'welzl_nsv', '.2f', 6)} {g(r, 'fast_nsv', '.2f', 6)} "
+              f"{g(r, 'fast_r', '.5f', 7, 0)} {g(r, 'fast_r', '.5f', 7, 1)} {g(r, 'hull_ratio', '.3f', 6)} "
+              f"{g(r, 'fobb_nsv', '.2f', 7)} {g(r, 'fobb_area', '.4f', 7, 0)} {g(r, 'fobb_area', '.4f', 7, 1)} "
+              f"{g(r, 'tight_o3d', '.6f', 9, 2)} {g(r, 'tight_o3d', '.6f', 9, 3)} {g(r, 'o3d_speed', '.1f', 7)} "
+              f"{g(r, 'tm_speed', '.2f', 8)}{'  (flat)' if r['flat'] else ''}")
+
+
+def call_overhead() -> None:
+    """The fixed cost of one call through Python, on 8 points: printed for reference only."""
+    p = np.random.default_rng(SEED).normal(size=(8, 3))
+    parts = []
+    for label, f in (("welzl", lambda: isect.bounding_sphere(p, "welzl")),
+                     ("fast sphere", lambda: isect.bounding_sphere(p, "fast")),
+                     ("fast OBB", lambda: isect.obb(p, "fast")),
+                     ("tight OBB", lambda: isect.obb(p, "tight"))):
+        _, t = cpu_timed(f, min_time=0.2, max_reps=100000)
+        parts.append(f"{label} {t * 1e6:.2f} us")
+    print("per-call cost on 8 points (Python entry, checks, copies; included in every time below, not subtracted): "
+          + ", ".join(parts))
 
 
 def main() -> int:
@@ -408,6 +567,7 @@ def main() -> int:
     print(f"threads: OMP={os.environ.get('OMP_NUM_THREADS')} OPENBLAS={os.environ.get('OPENBLAS_NUM_THREADS')}; "
           f"times are process CPU time; {len(names)} meshes, supplied + {nrot} rotations (seed {SEED})")
     rots = rotations(nrot)
+    call_overhead()
     res: Dict[str, Any] = {}
     t0 = time.perf_counter()
     for name in names:
@@ -419,6 +579,7 @@ def main() -> int:
         run_mesh(name, m.referenced_vertices().astype(np.float64), rots, peers, res)
         sys.stdout.flush()
     floors(res)
+    summary(res)
     print(f"\ntotal wall time {time.perf_counter() - t0:.0f} s")
     return 0
 
