@@ -554,7 +554,9 @@ fn polytope_from_loops(
     let (o, _) = center_reach(reps);
     let mut area = 0.0;
     let mut volume = 0.0;
-    let mut edges: HashMap<(usize, usize), Vec<(usize, f64)>> = HashMap::new();
+    // Ordered, so the edge sum (and the mean width) is the same on every call.
+    let mut edges: std::collections::BTreeMap<(usize, usize), Vec<(usize, f64)>> =
+        std::collections::BTreeMap::new();
     let mut any_face = false;
     for (fi, ids) in loops {
         let Some(h) = halves.get(fi) else { continue };
