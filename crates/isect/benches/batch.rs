@@ -6,7 +6,9 @@
 //! call does W tests), followed by `SPEEDUP` lines (scalar ns / lane ns).
 //!
 //! Part 2: the slice drivers on 10M elements (best backend), in ns/test and GB/s of input
-//! read, against `copy_from_slice` (memcpy) of the same input bytes in the same run.
+//! read, against `copy_from_slice` (memcpy) of the same input bytes in the same run; the
+//! row drivers (`*_rows`, flat `(N, 3)` corner arrays) beside the slice drivers they
+//! replace in the Python bindings.
 #[path = "common/mod.rs"]
 mod common;
 
@@ -641,6 +643,42 @@ fn part2() {
             );
         }
         driver_line("ray_aabb_many", ns, sz_box, copy);
+        // The same boxes as flat (N, 3) corner rows, read in place by the row driver.
+        let mn: Vec<f32> = boxes.iter().flat_map(|b| b.min.to_array()).collect();
+        let mx: Vec<f32> = boxes.iter().flat_map(|b| b.max.to_array()).collect();
+        drop(boxes);
+        let copy = memcpy_row("copy 10M (3,) rows", &mn);
+        let ns = report(
+            "batch_ray_aabb_rows",
+            &format!("10M best({best})"),
+            0.5,
+            BIG,
+            || {
+                batch::ray_aabb_rows(&ray, black_box(&mn), black_box(&mx), &mut hit, &mut t)
+                    .unwrap();
+                black_box(hit[BIG / 3]);
+            },
+        );
+        for be in batch::available_backends() {
+            report(
+                "batch_ray_aabb_rows",
+                &format!("64K in-cache {}", be.name()),
+                0.5,
+                SMALL,
+                || {
+                    batch::ray_aabb_rows_with(
+                        be,
+                        &ray,
+                        black_box(&mn[..3 * SMALL]),
+                        black_box(&mx[..3 * SMALL]),
+                        &mut hit[..SMALL],
+                        &mut t[..SMALL],
+                    )
+                    .unwrap();
+                },
+            );
+        }
+        driver_line("ray_aabb_rows", ns, 24.0, copy);
     }
     // ray/triangle
     {
@@ -831,6 +869,58 @@ fn part2() {
             );
         }
         driver_line("aabb_aabb_pairs_many", ns, 2.0 * sz_box, copy);
+        // The same pairs as four flat (N, 3) corner arrays (NumPy's layout), read in place.
+        let rows = |v: &[Aabb], max: bool| -> Vec<f32> {
+            v.iter()
+                .flat_map(|b| if max { b.max } else { b.min }.to_array())
+                .collect()
+        };
+        let (a0, a1, b0, b1) = (
+            rows(&aa, false),
+            rows(&aa, true),
+            rows(&bs, false),
+            rows(&bs, true),
+        );
+        drop((aa, bs));
+        let copy = memcpy_row("copy 10M (3,) rows", &a0);
+        let ns = report(
+            "batch_aabb_aabb_pairs_rows",
+            &format!("10M best({best})"),
+            0.5,
+            BIG,
+            || {
+                batch::aabb_aabb_pairs_rows(
+                    black_box(&a0),
+                    black_box(&a1),
+                    black_box(&b0),
+                    black_box(&b1),
+                    &mut out,
+                )
+                .unwrap();
+                black_box(out[BIG / 3]);
+            },
+        );
+        for be in batch::available_backends() {
+            let k = 3 * SMALL;
+            report(
+                "batch_aabb_aabb_pairs_rows",
+                &format!("64K in-cache {}", be.name()),
+                0.5,
+                SMALL,
+                || {
+                    batch::aabb_aabb_pairs_rows_with(
+                        be,
+                        black_box(&a0[..k]),
+                        black_box(&a1[..k]),
+                        black_box(&b0[..k]),
+                        black_box(&b1[..k]),
+                        &mut out[..SMALL],
+                    )
+                    .unwrap();
+                },
+            );
+        }
+        driver_line("aabb_aabb_pairs_rows", ns, 48.0, copy);
     }
 }
 

@@ -4,9 +4,7 @@
 use super::super::geom::{Aabb, Ray, Sphere, Triangle};
 use super::super::Real;
 use super::lanes::{lane3, AabbLanes, SphereLanes, TriangleHitLanes, TriangleLanes, WidthCheck};
-use super::scalar::{
-    aabb_aabb_raw, box_valid, ray_aabb_raw, ray_triangle_raw, row3, sphere_aabb_raw,
-};
+use super::scalar::{aabb_aabb_raw, box_valid, ray_aabb_raw, ray_triangle_raw, sphere_aabb_raw};
 
 pub(super) fn ray_aabb<const W: usize>(ray: &Ray, b: &AabbLanes<W>, t_out: &mut [Real; W]) -> u32 {
     #[allow(clippy::let_unit_value)]
@@ -177,6 +175,12 @@ pub(super) fn aabb_aabb_pairs_many(a: &[Aabb], b: &[Aabb], out: &mut [bool]) {
 
 // Row drivers of the `Scalar` backend: row by row. Lengths are checked by the caller.
 
+/// The next row of a flat array of 3-element rows.
+#[inline(always)]
+fn next3(it: &mut core::slice::ChunksExact<'_, Real>) -> Option<[Real; 3]> {
+    it.next().map(|c| [c[0], c[1], c[2]])
+}
+
 pub(super) fn aabb_aabb_pairs_rows(
     a_min: &[Real],
     a_max: &[Real],
@@ -185,9 +189,14 @@ pub(super) fn aabb_aabb_pairs_rows(
     out: &mut [bool],
 ) -> bool {
     let mut ok = true;
-    for (r, o) in out.iter_mut().enumerate() {
-        let (amn, amx) = (row3(a_min, r), row3(a_max, r));
-        let (bmn, bmx) = (row3(b_min, r), row3(b_max, r));
+    let (mut p, mut q) = (a_min.chunks_exact(3), a_max.chunks_exact(3));
+    let (mut r, mut s) = (b_min.chunks_exact(3), b_max.chunks_exact(3));
+    for o in out.iter_mut() {
+        let (Some(amn), Some(amx), Some(bmn), Some(bmx)) =
+            (next3(&mut p), next3(&mut q), next3(&mut r), next3(&mut s))
+        else {
+            break;
+        };
         *o = aabb_aabb_raw(amn, amx, bmn, bmx);
         ok &= box_valid(amn, amx) & box_valid(bmn, bmx);
     }
@@ -197,8 +206,11 @@ pub(super) fn aabb_aabb_pairs_rows(
 pub(super) fn aabb_aabb_rows(a: &Aabb, b_min: &[Real], b_max: &[Real], out: &mut [bool]) -> bool {
     let (amin, amax) = (a.min.to_array(), a.max.to_array());
     let mut ok = true;
-    for (r, o) in out.iter_mut().enumerate() {
-        let (bmn, bmx) = (row3(b_min, r), row3(b_max, r));
+    let (mut r, mut s) = (b_min.chunks_exact(3), b_max.chunks_exact(3));
+    for o in out.iter_mut() {
+        let (Some(bmn), Some(bmx)) = (next3(&mut r), next3(&mut s)) else {
+            break;
+        };
         *o = aabb_aabb_raw(amin, amax, bmn, bmx);
         ok &= box_valid(bmn, bmx);
     }
@@ -213,8 +225,11 @@ pub(super) fn ray_aabb_rows(
     t: &mut [Real],
 ) -> bool {
     let mut ok = true;
-    for (r, (h, t)) in hit.iter_mut().zip(t.iter_mut()).enumerate() {
-        let (mn, mx) = (row3(box_min, r), row3(box_max, r));
+    let (mut r, mut s) = (box_min.chunks_exact(3), box_max.chunks_exact(3));
+    for (h, t) in hit.iter_mut().zip(t.iter_mut()) {
+        let (Some(mn), Some(mx)) = (next3(&mut r), next3(&mut s)) else {
+            break;
+        };
         (*h, *t) = ray_aabb_raw(ray, mn, mx);
         ok &= box_valid(mn, mx);
     }
