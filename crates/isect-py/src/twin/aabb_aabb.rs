@@ -90,7 +90,8 @@ fn rows3<'r>(r: &'r Rows<'_, T>, base: usize, len: usize) -> &'r [T] {
 }
 
 /// The row-driver path of [`aabb_aabb_overlap`], or `None` when the corner arrays broadcast
-/// in a way it does not serve (one corner of a side broadcast, the other not).
+/// in a way it does not serve (one corner of a side broadcast, the other not) or the CPU has
+/// no vector backend.
 fn overlap_rows<'py>(
     py: Python<'py>,
     a: &Aabbs<'_>,
@@ -102,6 +103,11 @@ fn overlap_rows<'py>(
         Ok(n) => n,
         Err(e) => return Some(Err(e)),
     };
+    // Without a vector backend the row drivers run row by row, slower than the slice
+    // drivers on decoded boxes: keep those there.
+    if batch::best_backend() == batch::Backend::Scalar {
+        return None;
+    }
     let full = |x: &Rows<'_, T>| x.n == n && x.width == 3;
     let one = |x: &Rows<'_, T>| x.n == 1 && x.width == 3;
     let mode = if r.iter().all(full) {

@@ -61,7 +61,10 @@ pub fn ray_box_slabs<'py>(
             return Err(value_error(bad_row(&rays, 0)));
         }
         let (lo, hi) = (box_min.rows(&[3])?, box_max.rows(&[3])?);
-        if lo.n == hi.n && lo.width == 3 && hi.width == 3 {
+        // Without a vector backend the row driver runs row by row, slower than the slice
+        // driver on decoded boxes.
+        let vector = batch::best_backend() != batch::Backend::Scalar;
+        if vector && lo.n == hi.n && lo.width == 3 && hi.width == 3 {
             return many_rows(py, ray, &boxes, &lo, &hi);
         }
         return many(py, ray, &boxes);
