@@ -153,6 +153,8 @@ fn every_truncation_of_every_seed_fails_cleanly() {
 
 /// Writes the seed files into the fuzz corpora (`fuzz/corpus/load_<format>/`, which git
 /// ignores): `cargo test -p isect-io --test robust -- --ignored write_fuzz_seeds`.
+// Ignored because it is a generator, not a check: it writes files outside the test's own
+// scratch space (into the fuzz corpora) and asserts nothing the other tests do not.
 #[test]
 #[ignore]
 fn write_fuzz_seeds() {

@@ -21,6 +21,7 @@
 use super::super::geom::{ConvexPolyhedron, Plane};
 use super::super::{Real, Vec3};
 use super::measure::Measure;
+use super::v3::{cross, dot, sub};
 use super::BoundError;
 use crate::exact::{rational, sign_rational, Rational};
 
@@ -300,25 +301,6 @@ impl Hull {
 
 // ---------------------------------------------------------------------------------------------
 // Small vector helpers on [f64; 3].
-
-#[inline(always)]
-fn sub(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
-}
-
-#[inline(always)]
-fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
-}
-
-#[inline(always)]
-fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-    [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
-    ]
-}
 
 /// `|a_j b_k| + |a_k b_j|` per component: the magnitudes the cross product's terms carry.
 #[inline(always)]

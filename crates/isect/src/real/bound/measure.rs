@@ -18,6 +18,7 @@
 
 use super::super::geom::{Aabb, ConvexPolyhedron, Kdop, Obb, Sphere};
 use super::super::{to_f64x3, Real};
+use super::v3::{add, cross, dot, mul, sub, P};
 use std::collections::HashMap;
 
 /// Volume, surface area and mean width of a closed convex body.
@@ -200,8 +201,6 @@ impl Measure for ConvexPolyhedron {
 // ---------------------------------------------------------------------------------------------
 // Convex polytopes in f64.
 
-type P = [f64; 3];
-
 #[derive(Clone, Copy, Debug)]
 struct Measures {
     volume: f64,
@@ -227,30 +226,6 @@ impl Measures {
     };
 }
 
-#[inline]
-fn sub(a: P, b: P) -> P {
-    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
-}
-#[inline]
-fn add(a: P, b: P) -> P {
-    [a[0] + b[0], a[1] + b[1], a[2] + b[2]]
-}
-#[inline]
-fn mul(a: P, s: f64) -> P {
-    [a[0] * s, a[1] * s, a[2] * s]
-}
-#[inline]
-fn dot(a: P, b: P) -> f64 {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
-}
-#[inline]
-fn cross(a: P, b: P) -> P {
-    [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
-    ]
-}
 #[inline]
 fn norm(a: P) -> f64 {
     dot(a, a).sqrt()

@@ -22,5 +22,6 @@ pub mod hull;
 pub mod measure;
 pub mod obb;
 pub mod sphere;
+mod v3;
 
 pub use super::BoundError;

@@ -22,6 +22,7 @@
 use super::super::geom::{Kdop, Sphere};
 use super::super::{to_f64x3, Real, Vec3};
 use super::aabb::{pow2, round_up_real, IS_F32, PRECISION};
+use super::v3::{dot, sub, P};
 use super::BoundError;
 
 /// A bounding-sphere construction, by name.
@@ -107,20 +108,8 @@ pub fn bounding_sphere(points: &[Vec3], method: SphereMethod) -> Result<Sphere, 
 // ---------------------------------------------------------------------------------------------
 // Exact containment: rigorous upper bounds on distances.
 
-type P = [f64; 3];
-
 /// Unit roundoff of `f64`.
 const U: f64 = f64::EPSILON * 0.5;
-
-#[inline(always)]
-fn sub(a: P, b: P) -> P {
-    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
-}
-
-#[inline(always)]
-fn dot(a: P, b: P) -> f64 {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
-}
 
 #[inline(always)]
 fn d2(a: P, b: P) -> f64 {
