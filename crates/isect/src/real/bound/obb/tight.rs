@@ -1,0 +1,327 @@
+//! Tight boxes: a seeded search on the convex hull (RTR4 §22.3.4).
+
+use super::*;
+
+/// A tight OBB: the least-volume box found by a seeded search on the convex hull (RTR4
+/// §22.3.4).
+///
+/// Computes the hull with [`quickhull`] and runs [`tight_of`] with
+/// [`ObbCriterion::Volume`]. See there for the search and its guarantees.
+pub fn tight(points: &[Vec3]) -> Result<Obb, BoundError> {
+    scan(points)?;
+    let hull = quickhull(points)?;
+    tight_of(points, &hull, ObbCriterion::Volume)
+}
+
+/// A tight OBB by surface area: as [`tight`], minimizing area (RTR4 §22.3.4, §22.4).
+pub fn tight_area(points: &[Vec3]) -> Result<Obb, BoundError> {
+    scan(points)?;
+    let hull = quickhull(points)?;
+    tight_of(points, &hull, ObbCriterion::Area)
+}
+
+/// The tight-box search on a hull the caller already has (RTR4 §22.3.4).
+///
+/// Candidate orientations, all evaluated on the hull's vertices:
+/// - seeds: the AABB, DiTO-26's frames, PCA of the hull vertices and of the hull surface;
+/// - every distinct hull-face normal as a box axis, with the best rotation about it found
+///   exactly by rotating calipers on the projected hull (this contains every box with a face
+///   flush with a hull face, in particular each frame Open3D's minimal OBB tries);
+/// - then local refinement of the best few: coordinate descent of exact rotations about the
+///   box's axes and Nelder–Mead over small rotations, alternated until neither improves.
+///
+/// Speed: the face normals are visited best-first by a lower bound (the best rectangle of a
+/// subset of the hull's vertices, extreme along 16 or, for hulls of over 3000 vertices, 64
+/// spread directions, whose own small hull is built with exact orientation signs), and the
+/// search stops when the next bound cannot beat the best box so far; a projection of the
+/// hull is a silhouette walk on its half-edge topology (plus two support ascents), measured
+/// first on every few of its vertices. A hull whose faces do not form a closed triangulated
+/// surface falls back to projecting every vertex. On the shared meshes (with the project's
+/// Quickhull) the whole call, hull included, takes about 1/100 of Open3D's
+/// `get_minimal_oriented_bounding_box` and finds boxes no larger (see the `bound_obb` bench).
+///
+/// The optimum over face-flush boxes is exact for the given hull (up to `f64` rounding); the
+/// refinement only improves on it, but it is a local search, so the result is not certified
+/// optimal (O'Rourke's exact algorithm is cubic). Flat input (hull of dimension 2) gets the
+/// least-area rectangle of the polygon (rotating calipers) and a zero-thickness box; collinear
+/// input a box along its segment. `hull` should be the hull of `points`; it only steers the
+/// search: the box is fitted to every one of `points` and containment is exact.
+pub fn tight_of(points: &[Vec3], hull: &Hull, crit: ObbCriterion) -> Result<Obb, BoundError> {
+    let sc = scan(points)?;
+    let hv: Vec<DVec3> = hull.vertices.iter().map(|&v| d3(v)).collect();
+    let axes = if hv.len() < 2 {
+        [DVec3::X, DVec3::Y, DVec3::Z]
+    } else {
+        tight_axes(&hv, hull, crit)
+    };
+    let f = finalize_with(points, &sc, axes, true)?;
+    let aabb_len = d3(sc.hi) - d3(sc.lo);
+    if less(score_of(aabb_len, crit), score_of(f.len, crit)) {
+        Ok(finalize_with(points, &sc, [DVec3::X, DVec3::Y, DVec3::Z], true)?.obb)
+    } else {
+        Ok(f.obb)
+    }
+}
+
+fn tight_axes(hv: &[DVec3], hull: &Hull, crit: ObbCriterion) -> [DVec3; 3] {
+    let mut sc = Scratch::default();
+    let ident = [DVec3::X, DVec3::Y, DVec3::Z];
+    let mut best = (score_axes(hv, &ident, crit), ident);
+    let consider = |s: Score, a: [DVec3; 3], best: &mut (Score, [DVec3; 3])| {
+        if less(s, best.0) {
+            *best = (s, a);
+        }
+    };
+    // A segment: the box along it.
+    if hull.dim <= 1 || hv.len() == 2 {
+        let a = hv[0];
+        let b = hv
+            .iter()
+            .copied()
+            .max_by(|x, y| {
+                (*x - a)
+                    .length_squared()
+                    .total_cmp(&(*y - a).length_squared())
+            })
+            .unwrap_or(a);
+        let c = hv
+            .iter()
+            .copied()
+            .max_by(|x, y| {
+                (*x - b)
+                    .length_squared()
+                    .total_cmp(&(*y - b).length_squared())
+            })
+            .unwrap_or(a);
+        let u = normalize_or_zero(b - c);
+        if u != DVec3::ZERO {
+            let v = any_perp(u);
+            let ax = [u, v, u.cross(v)];
+            consider(score_axes(hv, &ax, crit), ax, &mut best);
+        }
+        return best.1;
+    }
+    // A polygon: its normal, and the best rectangle about it.
+    if hull.dim == 2 {
+        let mut n = DVec3::ZERO;
+        for i in 1..hv.len().saturating_sub(1) {
+            let c = (hv[i] - hv[0]).cross(hv[i + 1] - hv[0]);
+            if c.length_squared() > n.length_squared() {
+                n = c;
+            }
+        }
+        let n = normalize_or_zero(n);
+        if n != DVec3::ZERO {
+            let u0 = any_perp(n);
+            let ax = [n, u0, n.cross(u0)];
+            let (s, a) = rotate_about(Shape::Points(hv), &ax, 0, crit, &mut sc);
+            consider(s, a, &mut best);
+        }
+        return best.1;
+    }
+    let topo = Topo::new(hv, &hull.faces);
+    let shape = match &topo {
+        Some(t) => Shape::Hull(t),
+        None => Shape::Points(hv),
+    };
+    // The best few candidates, for the final local refinement.
+    const TOP: usize = 3;
+    let mut top: Vec<(Score, [DVec3; 3])> = Vec::new();
+    let push_top = |top: &mut Vec<(Score, [DVec3; 3])>, s: Score, a: [DVec3; 3]| {
+        if top.len() < TOP || less(s, top[top.len() - 1].0) {
+            let pos = top.iter().position(|t| less(s, t.0)).unwrap_or(top.len());
+            top.insert(pos, (s, a));
+            top.truncate(TOP);
+        }
+    };
+    // Seeds: the AABB, PCA of the vertices and of the surface, DiTO-26 on the vertices; each
+    // as is and after a descent.
+    let mut seeds: Vec<[DVec3; 3]> = vec![ident, pca_axes_of(hv)];
+    if let Some(a) = hull_surface_axes(hull) {
+        seeds.push(a);
+    }
+    {
+        let mut sel = Vec::with_capacity(26);
+        for d in Kdop::<13>::normals() {
+            let d = d3(d);
+            let (mut lo, mut hi) = ((f64::INFINITY, hv[0]), (f64::NEG_INFINITY, hv[0]));
+            for &p in hv {
+                let s = p.dot(d);
+                if s < lo.0 {
+                    lo = (s, p);
+                }
+                if s > hi.0 {
+                    hi = (s, p);
+                }
+            }
+            sel.push(lo.1);
+            sel.push(hi.1);
+        }
+        if let DitoAxes::Box(a) = dito_axes(&sel, lengths(hv, &ident), crit) {
+            seeds.push(a);
+        }
+    }
+    for a in seeds {
+        push_top(&mut top, score_axes(hv, &a, crit), a);
+        let (s, b) = descend(shape, a, crit, &mut sc, 12);
+        push_top(&mut top, s, b);
+    }
+    // Face normals, best first by a lower bound: the best rectangle about a normal for a
+    // subset of the hull's vertices scores no more than for all of them, so once the subset
+    // score of the next normal fails to beat the best box so far, no later normal can.
+    let mut normals: Vec<(DVec3, u32)> = Vec::with_capacity(hull.faces.len());
+    for f in &hull.faces {
+        let (Some(&a), Some(&b), Some(&c)) = (
+            hv.get(f[0] as usize),
+            hv.get(f[1] as usize),
+            hv.get(f[2] as usize),
+        ) else {
+            continue;
+        };
+        let n = normalize_or_zero((b - a).cross(c - a));
+        if n != DVec3::ZERO {
+            // Canonical sign, so that a normal and its opposite dedupe.
+            let n = if n.x < 0.0 || (n.x == 0.0 && (n.y < 0.0 || (n.y == 0.0 && n.z < 0.0))) {
+                -n
+            } else {
+                n
+            };
+            normals.push((n, f[0]));
+        }
+    }
+    let key = |&(n, _): &(DVec3, u32)| {
+        (
+            (n.x * 1e9).round() as i64,
+            (n.y * 1e9).round() as i64,
+            (n.z * 1e9).round() as i64,
+        )
+    };
+    normals.sort_unstable_by_key(key);
+    normals.dedup_by_key(|n| key(n));
+    let frame = |n: DVec3| {
+        let u0 = any_perp(n);
+        [n, u0, n.cross(u0)]
+    };
+    // The lower-bound subset: vertices extreme along 16 spread directions, with its own hull
+    // topology when it has one (silhouette walks instead of projections and sorts).
+    let (small, small_idx) =
+        extreme_subset(hv, &sphere_dirs(if hv.len() > 3000 { 64 } else { 16 }));
+    let small_topo = small_hull(&small).and_then(|f| Topo::new(&small, &f));
+    let small_shape = match &small_topo {
+        Some(t) => Shape::Hull(t),
+        None => Shape::Points(&small),
+    };
+    // Two bounds: a cheap one for every normal (the subset's projected area, from its faces'
+    // area vectors, times its extent along the normal: a rectangle around a projection has at
+    // least its area, and sides summing to at least twice the root of it), and the subset's
+    // best rectangle only for the normals the cheap one cannot rule out.
+    let map = |j: usize| small_idx.get(j).copied().unwrap_or(0) as u32;
+    let mut lb: Vec<(Score, usize, [u32; 2])> = normals
+        .iter()
+        .enumerate()
+        .map(|(i, &(n, _))| match &small_topo {
+            Some(t) => (area_bound(t, n, crit), i, [u32::MAX; 2]),
+            None => {
+                let (l, hw, hu) = lower_bound(small_shape, &frame(n), crit, &mut sc);
+                (l, i, [map(hw), map(hu)])
+            }
+        })
+        .collect();
+    lb.sort_unstable_by(|a, b| a.0 .0.total_cmp(&b.0 .0).then(a.0 .1.total_cmp(&b.0 .1)));
+    let mut bound = top.first().map(|t| t.0).unwrap_or(best.0);
+    for &(l, i, hints) in &lb {
+        if !less(l, bound) {
+            break;
+        }
+        let ax = frame(normals[i].0);
+        let hints = if hints[0] == u32::MAX {
+            let (l1, hw, hu) = lower_bound(small_shape, &ax, crit, &mut sc);
+            if !less(l1, bound) {
+                continue;
+            }
+            [map(hw), map(hu)]
+        } else {
+            hints
+        };
+        // Start the support ascents near the answers: the subset's extremes, and the face
+        // itself for the lower end.
+        sc.hint = hints[0] as usize;
+        sc.hint_u = hints[1] as usize;
+        sc.hint2 = normals[i].1 as usize;
+        let Some((s, a)) = rotate_about_below(shape, &ax, 0, crit, &mut sc, bound) else {
+            continue;
+        };
+        push_top(&mut top, s, a);
+        if less(s, bound) {
+            bound = s;
+        }
+    }
+    for (s, a) in top {
+        consider(s, a, &mut best);
+        let r = refine(shape, a, crit, &mut sc, 2, 80);
+        // Scores from silhouettes are exact up to rounding; re-score on the vertices.
+        consider(score_axes(hv, &r.1, crit), r.1, &mut best);
+    }
+    best.1
+}
+
+/// A cheap lower bound on the best box about the unit `n` for any superset of the polytope's
+/// vertices: its projected area `A` (a quarter of `Σ |n·N_f|` over the faces' doubled-area
+/// normals) and its extent `h` along `n` give `ab ≥ A` and `a + b ≥ 2√A`.
+fn area_bound(t: &Topo, n: DVec3, crit: ObbCriterion) -> Score {
+    let a = 0.25 * t.fnorm.iter().map(|f| f.dot(n).abs()).sum::<f64>();
+    let (lo, hi) =
+        t.v.iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), p| {
+                let s = p.dot(n);
+                (l.min(s), h.max(s))
+            });
+    let h = (hi - lo).max(0.0);
+    // Shrink by a few ulps so rounding in the sums cannot lift the bound above the truth.
+    let a = (a * (1.0 - 1e-12)).max(0.0);
+    let v = h * a;
+    let half_area = a + 2.0 * h * a.sqrt();
+    match crit {
+        ObbCriterion::Volume => (v, half_area),
+        ObbCriterion::Area => (half_area, v),
+    }
+}
+
+/// A lower bound on the best box about `axes[0]` for any superset of the shape's vertices:
+/// the best rectangle of its own projection, with its own extent along the axis. Silhouette
+/// scores are recomputed from the vertices' extents (support ascent) so rounding in the walk
+/// cannot raise the bound above the exact one by more than `f64` rounding.
+///
+/// Also returns the indices (into the shape's vertices) of the vertex extreme along the axis
+/// and along `axes[1]`, as starting points for the exact evaluation's ascents.
+fn lower_bound(
+    sh: Shape,
+    axes: &[DVec3; 3],
+    crit: ObbCriterion,
+    sc: &mut Scratch,
+) -> (Score, usize, usize) {
+    let pts = sh.pts();
+    let w = axes[0];
+    let (mut lo, mut hi, mut iw, mut iu, mut hu) =
+        (f64::INFINITY, f64::NEG_INFINITY, 0, 0, f64::NEG_INFINITY);
+    for (i, p) in pts.iter().enumerate() {
+        let s = p.dot(w);
+        lo = lo.min(s);
+        if s > hi {
+            hi = s;
+            iw = i;
+        }
+        let t = p.dot(axes[1]);
+        if t > hu {
+            hu = t;
+            iu = i;
+        }
+    }
+    let s = match sh {
+        Shape::Hull(t) if t.silhouette(w, axes[1], axes[2], sc) => {
+            calipers(&sc.hull, hi - lo, crit).0
+        }
+        _ => rotate_about(Shape::Points(pts), axes, 0, crit, sc).0,
+    };
+    (s, iw, iu)
+}
