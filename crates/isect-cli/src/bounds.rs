@@ -274,28 +274,6 @@ fn rotation(seed: u64) -> glam::Mat3 {
     glam::Mat3::from_quat(q.as_quat())
 }
 
-/// `writeln!` into a `String` (which cannot fail).
-macro_rules! outln {
-    ($buf:expr, $($arg:tt)*) => {{
-        use std::fmt::Write as _;
-        let _ = writeln!($buf, $($arg)*);
-    }};
-}
-
-/// Writes and clears `text` on stdout. A closed pipe (`isect bounds … | head`) ends the output
-/// quietly instead of panicking as `println!` would.
-fn emit(text: &mut String) -> Result<(), String> {
-    use std::io::Write;
-    let mut out = std::io::stdout().lock();
-    let r = out.write_all(text.as_bytes()).and_then(|_| out.flush());
-    text.clear();
-    match r {
-        Ok(()) => Ok(()),
-        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => std::process::exit(0),
-        Err(e) => Err(format!("writing to stdout: {e}")),
-    }
-}
-
 /// One row of the table.
 struct Row {
     kind: &'static str,
@@ -337,7 +315,7 @@ pub fn run(o: &Options) -> Result<(), String> {
         mesh.unreferenced_count(),
         mesh.triangles.len()
     );
-    emit(&mut text)?;
+    crate::emit(&mut text)?;
     let cons = constructions();
     let budget = Duration::from_millis(50);
     let mut rows = Vec::new();
@@ -452,7 +430,7 @@ pub fn run(o: &Options) -> Result<(), String> {
             o.rotations
         );
     }
-    emit(&mut text)?;
+    crate::emit(&mut text)?;
     if let Some(out) = &o.png {
         let overlays = o
             .show
@@ -470,7 +448,7 @@ pub fn run(o: &Options) -> Result<(), String> {
         );
         render::render_png(&mesh, &overlays, &caption, out)?;
         outln!(text, "wrote {}", out.display());
-        emit(&mut text)?;
+        crate::emit(&mut text)?;
     }
     Ok(())
 }

@@ -450,15 +450,23 @@ pub fn run(o: &Options) -> Result<(), String> {
         frustum::frustum_obb(&s.frustum, &s.obbs[i])
     });
 
-    println!(
+    let mut out = String::new();
+    outln!(
+        out,
         "isect demo: {n} generated cases per family (seed {}), f32, one thread",
         o.seed
     );
-    println!(
+    outln!(
+        out,
         "{:<20} {:<26} {:>8} {:>8} {:>12} {:>9}",
-        "family", "method", "tests", "met", "vs exact", "ns/test"
+        "family",
+        "method",
+        "tests",
+        "met",
+        "vs exact",
+        "ns/test"
     );
-    println!("{}", "-".repeat(88));
+    outln!(out, "{}", "-".repeat(88));
     let mut last = "";
     for row in &rows {
         let fam = if row.family == last { "" } else { row.family };
@@ -468,16 +476,25 @@ pub fn run(o: &Options) -> Result<(), String> {
             Some(0) => "same".to_string(),
             Some(k) => format!("{k} differ"),
         };
-        println!(
+        outln!(
+            out,
             "{:<20} {:<26} {:>8} {:>8} {:>12} {:>9.2}",
-            fam, row.method, row.tests, row.hits, differ, row.ns
+            fam,
+            row.method,
+            row.tests,
+            row.hits,
+            differ,
+            row.ns
         );
     }
-    println!(
+    outln!(
+        out,
         "\n'met' counts hits, overlaps, or classifications other than Outside; 'vs exact' compares"
     );
-    println!(
+    outln!(
+        out,
         "with the family's exact method (conservative methods may differ only by saying 'met')."
     );
+    crate::emit(&mut out)?;
     Ok(())
 }

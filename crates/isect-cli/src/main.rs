@@ -1,6 +1,28 @@
 //! `isect`: the command line. Subcommands translate arguments and call the library; they hold
 //! no algorithm.
 
+/// `writeln!` into a `String` (which cannot fail).
+macro_rules! outln {
+    ($buf:expr, $($arg:tt)*) => {{
+        use std::fmt::Write as _;
+        let _ = writeln!($buf, $($arg)*);
+    }};
+}
+
+/// Writes and clears `text` on stdout. A closed pipe (`isect demo | head`) ends the output
+/// quietly instead of panicking as `println!` would.
+pub(crate) fn emit(text: &mut String) -> Result<(), String> {
+    use std::io::Write;
+    let mut out = std::io::stdout().lock();
+    let r = out.write_all(text.as_bytes()).and_then(|_| out.flush());
+    text.clear();
+    match r {
+        Ok(()) => Ok(()),
+        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => std::process::exit(0),
+        Err(e) => Err(format!("writing to stdout: {e}")),
+    }
+}
+
 mod bounds;
 mod demo;
 mod render;
@@ -43,8 +65,8 @@ fn run(args: &[String]) -> Result<(), String> {
             bounds::run(&opts)
         }
         Some("help" | "--help" | "-h") => {
-            print!("{USAGE}");
-            Ok(())
+            let mut text = USAGE.to_string();
+            emit(&mut text)
         }
         Some(other) => Err(format!("unknown command `{other}`\n\n{USAGE}")),
     }
