@@ -142,6 +142,10 @@ pub struct IoError {
     pub path: PathBuf,
     /// What is wrong with it.
     pub what: String,
+    /// The operating-system error, when the file itself could not be read (missing,
+    /// a directory, no permission); `None` when it was read but is not a valid mesh.
+    #[source]
+    io: Option<std::io::Error>,
 }
 
 impl IoError {
@@ -149,7 +153,16 @@ impl IoError {
         IoError {
             path: path.to_path_buf(),
             what: what.into(),
+            io: None,
         }
+    }
+
+    /// The kind of operating-system error when the file could not be read at all
+    /// (`NotFound`, `PermissionDenied`, `IsADirectory`, ...); `None` when the file was read
+    /// but its contents are not a valid mesh (or an external glTF buffer is missing, which
+    /// is a fault of the mesh, not of the path asked for).
+    pub fn io_kind(&self) -> Option<std::io::ErrorKind> {
+        self.io.as_ref().map(std::io::Error::kind)
     }
 }
 
@@ -165,8 +178,11 @@ pub fn load(path: impl AsRef<Path>) -> Result<TriMesh, IoError> {
 /// Loads a mesh from `path` in `format`, whatever the file's extension.
 pub fn load_with_format(path: impl AsRef<Path>, format: Format) -> Result<TriMesh, IoError> {
     let path = path.as_ref();
-    let bytes = std::fs::read(path)
-        .map_err(|e| IoError::new(path, format!("cannot read the file: {e}")))?;
+    let bytes = std::fs::read(path).map_err(|e| IoError {
+        what: format!("cannot read the file: {e}"),
+        path: path.to_path_buf(),
+        io: Some(e),
+    })?;
     let dir = path.parent().map(Path::to_path_buf);
     parse(&bytes, format, dir.as_deref()).map_err(|what| IoError::new(path, what))
 }

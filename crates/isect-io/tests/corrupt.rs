@@ -424,3 +424,23 @@ fn corrupt_files_give_errors_naming_the_file() {
         .contains("does-not-exist.obj"));
     let _ = std::fs::remove_dir_all(&d);
 }
+
+#[test]
+fn unreadable_paths_carry_the_os_error_kind_and_bad_contents_do_not() {
+    let d = common::scratch("io_kind");
+    let missing = d.join("missing.obj");
+    let e = load(&missing).expect_err("a missing file");
+    assert_eq!(e.io_kind(), Some(std::io::ErrorKind::NotFound), "{e}");
+    assert!(e.to_string().contains("missing.obj"), "{e}");
+    let dir = d.join("a_dir.obj");
+    std::fs::create_dir_all(&dir).unwrap();
+    let e = load(&dir).expect_err("a directory");
+    assert!(
+        e.io_kind().is_some(),
+        "a directory read gives an OS error: {e}"
+    );
+    let bad = d.join("bad.obj");
+    std::fs::write(&bad, b"v 0 0 nan\nf 1 1 1\n").unwrap();
+    let e = load(&bad).expect_err("a corrupt file");
+    assert_eq!(e.io_kind(), None, "{e}");
+}
