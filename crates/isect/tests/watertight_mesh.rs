@@ -6,13 +6,15 @@
 //!
 //! Meshes: a subdivided icosphere built here (f32 coordinates snapped to a 2^-20 grid so that
 //! edge midpoints and the directions to them are exact), and closed meshes from
-//! `../shared/data/meshes` (beside the repository; `ISECT_MESHES` overrides it) read by the tiny OBJ / PLY readers below (skipped with a message
+//! `../shared/data/meshes` (beside the repository; `ISECT_MESHES` overrides it) read through `isect_io` (skipped with a message
 //! when the folder is absent or a mesh is not closed).
 //!
 //! Candidate filter: per origin, directions are bucketed on the six faces of a cube around the
 //! origin; each triangle goes into every bucket its (clipped, projected, slightly enlarged)
 //! direction footprint can touch, so a ray's bucket holds every triangle it can hit: no false
 //! misses from the filter.
+#[path = "support/mesh_files.rs"]
+mod mesh_files;
 mod support;
 
 use isect::f32::geom::{Ray, Triangle};
@@ -144,123 +146,14 @@ fn icosphere(level: u32) -> Mesh {
     }
 }
 
-/// A tiny OBJ reader: `v x y z` and `f a b c ...` (indices may be `a/b/c`, negative, or
-/// polygons, fanned into triangles).
-fn load_obj(path: &std::path::Path) -> Option<Mesh> {
-    let text = std::fs::read_to_string(path).ok()?;
-    let (mut v, mut f) = (Vec::new(), Vec::new());
-    for line in text.lines() {
-        let mut it = line.split_whitespace();
-        match it.next() {
-            Some("v") => {
-                let c: Vec<f32> = it.take(3).filter_map(|s| s.parse().ok()).collect();
-                if c.len() != 3 {
-                    return None;
-                }
-                v.push([c[0], c[1], c[2]]);
-            }
-            Some("f") => {
-                let idx: Vec<u32> = it
-                    .map(|s| {
-                        let i: i64 = s.split('/').next()?.parse().ok()?;
-                        let i = if i < 0 { v.len() as i64 + i } else { i - 1 };
-                        (0..v.len() as i64).contains(&i).then_some(i as u32)
-                    })
-                    .collect::<Option<_>>()?;
-                for k in 1..idx.len().saturating_sub(1) {
-                    f.push([idx[0], idx[k], idx[k + 1]]);
-                }
-            }
-            _ => {}
-        }
-    }
+/// A shared mesh through `isect_io` (the project's loader, tested on its own in
+/// `crates/isect-io`); `None` when it is missing or fails to load.
+fn load_shared(path: &std::path::Path) -> Option<Mesh> {
+    let m = mesh_files::load(path)?;
     Some(Mesh {
-        name: path.file_name()?.to_string_lossy().into(),
-        v,
-        f,
-    })
-}
-
-/// A tiny PLY reader: ascii or binary little-endian, vertex `float` properties (x, y, z
-/// first), faces as `list uchar int` / `list uchar uint`. Other layouts: `None`.
-fn load_ply(path: &std::path::Path) -> Option<Mesh> {
-    let data = std::fs::read(path).ok()?;
-    let end = data.windows(11).position(|w| w == b"end_header\n")? + 11;
-    let header = std::str::from_utf8(&data[..end]).ok()?;
-    let (mut nv, mut nf, mut vprops, mut binary) = (0usize, 0usize, 0usize, false);
-    let mut in_vertex = false;
-    for line in header.lines() {
-        let w: Vec<&str> = line.split_whitespace().collect();
-        match w.as_slice() {
-            ["format", fmt, ..] => binary = *fmt == "binary_little_endian",
-            ["element", "vertex", n] => {
-                nv = n.parse().ok()?;
-                in_vertex = true;
-            }
-            ["element", "face", n] => {
-                nf = n.parse().ok()?;
-                in_vertex = false;
-            }
-            ["element", ..] => in_vertex = false,
-            ["property", "float", _] if in_vertex => vprops += 1,
-            ["property", "list", "uchar", "int" | "uint", _] if !in_vertex => {}
-            ["property", ..] => return None,
-            _ => {}
-        }
-    }
-    let (mut v, mut f) = (Vec::with_capacity(nv), Vec::with_capacity(nf));
-    if binary {
-        let mut pos = end;
-        let f32_at = |p: usize| Some(f32::from_le_bytes(data.get(p..p + 4)?.try_into().ok()?));
-        for _ in 0..nv {
-            v.push([f32_at(pos)?, f32_at(pos + 4)?, f32_at(pos + 8)?]);
-            pos += 4 * vprops;
-        }
-        for _ in 0..nf {
-            let n = *data.get(pos)? as usize;
-            pos += 1;
-            let idx: Vec<u32> = (0..n)
-                .map(|k| {
-                    Some(u32::from_le_bytes(
-                        data.get(pos + 4 * k..pos + 4 * k + 4)?.try_into().ok()?,
-                    ))
-                })
-                .collect::<Option<_>>()?;
-            pos += 4 * n;
-            for k in 1..n.saturating_sub(1) {
-                f.push([idx[0], idx[k], idx[k + 1]]);
-            }
-        }
-    } else {
-        let mut lines = std::str::from_utf8(&data[end..]).ok()?.lines();
-        for _ in 0..nv {
-            let c: Vec<f32> = lines
-                .next()?
-                .split_whitespace()
-                .take(3)
-                .filter_map(|s| s.parse().ok())
-                .collect();
-            v.push([*c.first()?, *c.get(1)?, *c.get(2)?]);
-        }
-        for _ in 0..nf {
-            let c: Vec<u32> = lines
-                .next()?
-                .split_whitespace()
-                .filter_map(|s| s.parse().ok())
-                .collect();
-            let n = *c.first()? as usize;
-            for k in 1..n.saturating_sub(1) {
-                f.push([*c.get(1)?, *c.get(1 + k)?, *c.get(2 + k)?]);
-            }
-        }
-    }
-    if f.iter().any(|t| t.iter().any(|&i| i as usize >= v.len())) {
-        return None;
-    }
-    Some(Mesh {
-        name: path.file_name()?.to_string_lossy().into(),
-        v,
-        f,
+        name: m.name,
+        v: m.vertices,
+        f: m.triangles,
     })
 }
 
@@ -566,28 +459,12 @@ fn icosphere_is_watertight() {
 fn real_meshes_are_watertight() {
     // The shared data lives beside the repository (`../shared/data/meshes`);
     // `ISECT_MESHES` overrides the folder.
-    let dir = match std::env::var_os("ISECT_MESHES") {
-        Some(d) => std::path::PathBuf::from(d),
-        None => {
-            std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../../shared/data/meshes")
-        }
-    };
-    let dir = dir.as_path();
-    if !dir.is_dir() {
-        println!(
-            "SKIP real_meshes_are_watertight: {} is absent",
-            dir.display()
-        );
+    let Some(dir) = mesh_files::mesh_dir("real_meshes_are_watertight") else {
         return;
-    }
+    };
     for (file, n_rays) in [("spot.obj", 1_000_000usize), ("horse.ply", 1_000_000)] {
         let path = dir.join(file);
-        let mesh = if file.ends_with(".obj") {
-            load_obj(&path)
-        } else {
-            load_ply(&path)
-        };
-        let Some(mesh) = mesh else {
+        let Some(mesh) = load_shared(&path) else {
             println!("SKIP {file}: missing or unreadable");
             continue;
         };
