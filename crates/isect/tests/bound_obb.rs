@@ -500,6 +500,60 @@ macro_rules! twin {
                 }
             }
 
+            /// The shared meshes under 8 fixed random rotations: the tight boxes' measures do
+            /// not depend on the orientation (within 1e-4 relative of the box as supplied):
+            /// volume for `tight`, area for `tight_area`; for the flat meshes, whose rotated
+            /// copies are slabs of rounding-noise thickness, area for both (a thin slab's
+            /// least-volume box is its least-area rectangle times its thickness). The rotated
+            /// points are rounded to the twin (not at all in `f64`, so nothing stays exactly
+            /// coplanar there).
+            #[test]
+            fn shared_meshes_rotation_invariant() {
+                let files = obj_points::mesh_files();
+                let mut s = 0x5eed_u64;
+                let rots: Vec<[[f64; 3]; 3]> = (0..8)
+                    .map(|_| {
+                        rot([
+                            lcg(&mut s) - 0.5,
+                            lcg(&mut s) - 0.5,
+                            lcg(&mut s) - 0.5,
+                            lcg(&mut s) - 0.5,
+                        ])
+                    })
+                    .collect();
+                let mut checked = 0;
+                for path in files {
+                    let name = path.file_name().unwrap().to_string_lossy().to_string();
+                    let a = obj_points::referenced_points(&path);
+                    let flat = a.iter().all(|x| x[2] == 0.0);
+                    let measure = |p: &[Vec3]| {
+                        let h = hull_of(p);
+                        let bv = obb::tight_of(p, &h, ObbCriterion::Volume).unwrap();
+                        let ba = obb::tight_of(p, &h, ObbCriterion::Area).unwrap();
+                        check_box(&name, &bv, p);
+                        check_box(&name, &ba, p);
+                        (if flat { area(&bv) } else { volume(&bv) }, area(&ba))
+                    };
+                    let (v0, a0) = measure(&pts(&a));
+                    assert!(v0 > 0.0 && a0 > 0.0, "{name}: {v0} {a0}");
+                    for (i, r) in rots.iter().enumerate() {
+                        let p: Vec<Vec3> = a.iter().map(|&x| v(apply(r, x))).collect();
+                        let (v1, a1) = measure(&p);
+                        let what = if flat { "area" } else { "volume" };
+                        assert!(
+                            (v1 / v0 - 1.0).abs() <= 1e-4,
+                            "{name} rotation {i}: tight {what} {v1} vs {v0} as supplied"
+                        );
+                        assert!(
+                            (a1 / a0 - 1.0).abs() <= 1e-4,
+                            "{name} rotation {i}: tight_area area {a1} vs {a0} as supplied"
+                        );
+                        checked += 1;
+                    }
+                }
+                println!("rotated meshes checked: {checked}");
+            }
+
             /// The shared meshes: containment, valid axes, flat meshes flat, tight ≤ others.
             #[test]
             fn shared_meshes() {

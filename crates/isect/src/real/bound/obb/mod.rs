@@ -1084,6 +1084,9 @@ fn calipers(p: &[[f64; 2]], h: f64, crit: ObbCriterion) -> (Score, [f64; 2]) {
 struct Scratch {
     proj: Vec<[f64; 2]>,
     hull: Vec<[f64; 2]>,
+    /// The polytope vertex of each entry of `proj` and of `hull` (silhouette walks only).
+    proj_idx: Vec<u32>,
+    hull_idx: Vec<u32>,
     stamp: Vec<u32>,
     epoch: u32,
     hint: usize,
@@ -1176,6 +1179,8 @@ struct Topo {
     nb: Vec<u32>,
     /// Outgoing half-edge of each adjacency entry (`nb[j]` is its head).
     out: Vec<u32>,
+    /// The largest coordinate magnitude (for rounding tolerances).
+    scale: f64,
 }
 
 impl Topo {
@@ -1246,7 +1251,9 @@ impl Topo {
                 (b - a).cross(c - a)
             })
             .collect();
+        let scale = v.iter().fold(0.0f64, |m, p| m.max(p.abs().max_element()));
         Some(Topo {
+            scale,
             v: v.to_vec(),
             f: faces.to_vec(),
             fnorm,
@@ -1342,6 +1349,7 @@ impl Topo {
             return false;
         }
         sc.proj.clear();
+        sc.proj_idx.clear();
         let mut h = startp;
         let limit = 3 * nf;
         let mut steps = 0;
@@ -1349,6 +1357,7 @@ impl Topo {
             let a = self.f[face(h)][(h % 3) as usize] as usize;
             let p = self.v[a];
             sc.proj.push([p.dot(u), p.dot(v)]);
+            sc.proj_idx.push(a as u32);
             let mut g = next(h);
             let mut guard = 0;
             while front(face(self.twin[g as usize])) {
@@ -1367,7 +1376,43 @@ impl Topo {
                 return false;
             }
         }
-        convexify(&sc.proj, &mut sc.hull);
+        convexify(&sc.proj, &sc.proj_idx, &mut sc.hull, &mut sc.hull_idx);
+        self.supports(u, v, &sc.hull, &sc.hull_idx)
+    }
+
+    /// Checks that every edge of the convex CCW polygon `poly` (projections on `(u, v)` of the
+    /// vertices `idx`) lies on a supporting line of the polytope's projection: the edge's
+    /// first vertex must be at least as far along the edge's outward normal as each of its
+    /// neighbours (up to rounding), which on a convex polytope makes it the farthest vertex of
+    /// all. Then the polygon is the projection (its vertices are projected vertices, and no
+    /// vertex lies outside it). A walk misled by rounding (faces nearly edge-on classified
+    /// inconsistently, so the front faces are not one disk) fails this check.
+    fn supports(&self, u: DVec3, v: DVec3, poly: &[[f64; 2]], idx: &[u32]) -> bool {
+        let m = poly.len();
+        if m < 3 || idx.len() != m {
+            return false;
+        }
+        let tol = 64.0 * f64::EPSILON * self.scale;
+        for i in 0..m {
+            let a = poly[i];
+            let b = poly[if i + 1 == m { 0 } else { i + 1 }];
+            let d = [b[0] - a[0], b[1] - a[1]];
+            let l = (d[0] * d[0] + d[1] * d[1]).sqrt();
+            if !(l > 0.0) {
+                return false;
+            }
+            let dir = u * (d[1] / l) - v * (d[0] / l);
+            let ia = idx[i] as usize;
+            let Some(&pa) = self.v.get(ia) else {
+                return false;
+            };
+            let top = pa.dot(dir) + tol;
+            for j in self.start[ia]..self.start[ia + 1] {
+                if self.v[self.nb[j as usize] as usize].dot(dir) > top {
+                    return false;
+                }
+            }
+        }
         true
     }
 }
@@ -1375,9 +1420,12 @@ impl Topo {
 /// A convex, counter-clockwise polygon from a counter-clockwise cycle that is convex up to
 /// rounding: a Graham scan over the cycle from its lowest vertex (drops repeated, collinear
 /// and reflex vertices).
-fn convexify(cyc: &[[f64; 2]], out: &mut Vec<[f64; 2]>) {
+/// `idx` holds a label per cycle vertex (the polytope vertex it projects); the labels of the
+/// kept vertices go to `out_idx`.
+fn convexify(cyc: &[[f64; 2]], idx: &[u32], out: &mut Vec<[f64; 2]>, out_idx: &mut Vec<u32>) {
     out.clear();
-    let n = cyc.len();
+    out_idx.clear();
+    let n = cyc.len().min(idx.len());
     if n == 0 {
         return;
     }
@@ -1388,16 +1436,20 @@ fn convexify(cyc: &[[f64; 2]], out: &mut Vec<[f64; 2]>) {
         }
     }
     for j in 0..n {
-        let p = cyc[(s + j) % n];
+        let k = (s + j) % n;
+        let p = cyc[k];
         while out.len() >= 2 && cross2(out[out.len() - 2], out[out.len() - 1], p) <= 0.0 {
             out.pop();
+            out_idx.pop();
         }
         if out.last() != Some(&p) {
             out.push(p);
+            out_idx.push(idx[k]);
         }
     }
     while out.len() >= 3 && cross2(out[out.len() - 2], out[out.len() - 1], out[0]) <= 0.0 {
         out.pop();
+        out_idx.pop();
     }
 }
 

@@ -119,6 +119,9 @@ fn tight_axes(hv: &[DVec3], hull: &Hull, crit: ObbCriterion) -> [DVec3; 3] {
         }
         return best.1;
     }
+    if let Some(ax) = thin_axes(hv, hull, crit, &mut sc) {
+        return ax;
+    }
     let topo = Topo::new(hv, &hull.faces);
     let shape = match &topo {
         Some(t) => Shape::Hull(t),
@@ -256,8 +259,9 @@ fn tight_axes(hv: &[DVec3], hull: &Hull, crit: ObbCriterion) -> [DVec3; 3] {
             bound = s;
         }
     }
-    for (s, a) in top {
-        consider(s, a, &mut best);
+    for (_, a) in top {
+        // Scores from silhouettes are exact up to rounding; re-score on the vertices.
+        consider(score_axes(hv, &a, crit), a, &mut best);
         let r = refine(shape, a, crit, &mut sc, 2, 80);
         // Scores from silhouettes are exact up to rounding; re-score on the vertices.
         consider(score_axes(hv, &r.1, crit), r.1, &mut best);
@@ -324,4 +328,51 @@ fn lower_bound(
         _ => rotate_about(Shape::Points(pts), axes, 0, crit, sc).0,
     };
     (s, iw, iu)
+}
+
+/// The axes for a hull that is flat up to rounding (a flat set rotated, or rounded to the
+/// twin: a solid hull no thicker than `64·ε·s`, `s` its largest coordinate magnitude, `ε` the
+/// twin's epsilon): the normal of its largest face, and the least-area rectangle of the
+/// projection in that plane (rotating calipers). `None` when the hull is thicker.
+///
+/// Such a slab's thickness is rounding noise; a least-volume search would trade in-plane area
+/// for a noise-thin axis, so the box is taken as its least-area rectangle times its thickness,
+/// as for exactly flat input.
+fn thin_axes(
+    hv: &[DVec3],
+    hull: &Hull,
+    crit: ObbCriterion,
+    sc: &mut Scratch,
+) -> Option<[DVec3; 3]> {
+    let mut n = DVec3::ZERO;
+    for f in &hull.faces {
+        let (Some(&a), Some(&b), Some(&c)) = (
+            hv.get(f[0] as usize),
+            hv.get(f[1] as usize),
+            hv.get(f[2] as usize),
+        ) else {
+            continue;
+        };
+        let m = (b - a).cross(c - a);
+        if m.length_squared() > n.length_squared() {
+            n = m;
+        }
+    }
+    let n = normalize_or_zero(n);
+    if n == DVec3::ZERO {
+        return None;
+    }
+    let (mut lo, mut hi, mut scale) = (f64::INFINITY, f64::NEG_INFINITY, 0.0f64);
+    for &p in hv {
+        let s = p.dot(n);
+        lo = lo.min(s);
+        hi = hi.max(s);
+        scale = scale.max(p.abs().max_element());
+    }
+    if !(hi - lo <= 64.0 * (Real::EPSILON as f64) * scale) {
+        return None;
+    }
+    let u0 = any_perp(n);
+    let ax = [n, u0, n.cross(u0)];
+    Some(rotate_about(Shape::Points(hv), &ax, 0, crit, sc).1)
 }
