@@ -1024,16 +1024,12 @@ fn calipers(p: &[[f64; 2]], h: f64, crit: ObbCriterion) -> (Score, [f64; 2]) {
     fn dot(a: [f64; 2], b: [f64; 2]) -> f64 {
         a[0] * b[0] + a[1] * b[1]
     }
+    // Edge vectors are not normalized: the pointer moves compare projections on one
+    // direction (scale-free), and lengths are divided by |d| only where a score is formed.
     let edge = |i: usize| {
         let a = p[i];
         let b = p[if i + 1 == m { 0 } else { i + 1 }];
-        let d = [b[0] - a[0], b[1] - a[1]];
-        let l = (d[0] * d[0] + d[1] * d[1]).sqrt();
-        if l > 0.0 {
-            [d[0] / l, d[1] / l]
-        } else {
-            [1.0, 0.0]
-        }
+        [b[0] - a[0], b[1] - a[1]]
     };
     let next = |i: usize| if i + 1 == m { 0 } else { i + 1 };
     let e = edge(0);
@@ -1050,9 +1046,13 @@ fn calipers(p: &[[f64; 2]], h: f64, crit: ObbCriterion) -> (Score, [f64; 2]) {
             kn = i;
         }
     }
-    let mut best = (score_of(DVec3::splat(f64::INFINITY), crit), e);
+    let mut best = (score_of(DVec3::splat(f64::INFINITY), crit), [1.0, 0.0]);
     for i in 0..m {
         let e = edge(i);
+        let l2 = dot(e, e);
+        if !(l2 > 0.0) {
+            continue;
+        }
         let nrm = [-e[1], e[0]];
         let mut steps = 0;
         while steps < m && dot(p[next(jmax)], e) >= dot(p[jmax], e) {
@@ -1071,9 +1071,14 @@ fn calipers(p: &[[f64; 2]], h: f64, crit: ObbCriterion) -> (Score, [f64; 2]) {
         }
         let a = dot(p[jmax], e) - dot(p[jmin], e);
         let b = dot(p[kn], nrm) - dot(p[i], nrm);
-        let s = score_of(DVec3::new(a, b, h), crit);
+        // Volume: skip the square root unless this edge can be the best.
+        if matches!(crit, ObbCriterion::Volume) && a * b / l2 * h > best.0 .0 {
+            continue;
+        }
+        let l = l2.sqrt();
+        let s = score_of(DVec3::new(a / l, b / l, h), crit);
         if less(s, best.0) {
-            best = (s, e);
+            best = (s, [e[0] / l, e[1] / l]);
         }
     }
     best
@@ -1664,7 +1669,10 @@ fn nelder_mead(
     step: f64,
     max_evals: usize,
 ) -> (Score, [DVec3; 3]) {
-    let f = |w: DVec3| score_axes(pts, &rotated(&axes, w), crit);
+    // Rotation vectors in the box's own frame, so the search does not depend on how the
+    // input is oriented.
+    let world = |w: DVec3| axes[0] * w.x + axes[1] * w.y + axes[2] * w.z;
+    let f = |w: DVec3| score_axes(pts, &rotated(&axes, world(w)), crit);
     let mut xs = [
         DVec3::ZERO,
         DVec3::X * step,
@@ -1736,7 +1744,7 @@ fn nelder_mead(
             b = i;
         }
     }
-    (fs[b], orthonormalize(rotated(&axes, xs[b])))
+    (fs[b], orthonormalize(rotated(&axes, world(xs[b]))))
 }
 
 /// The points that can fix the box's extents under rotations up to about `phi` radians: those

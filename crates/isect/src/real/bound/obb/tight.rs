@@ -28,17 +28,24 @@ pub fn tight_area(points: &[Vec3]) -> Result<Obb, BoundError> {
 ///   exactly by rotating calipers on the projected hull (this contains every box with a face
 ///   flush with a hull face, in particular each frame Open3D's minimal OBB tries);
 /// - then local refinement of the best few: coordinate descent of exact rotations about the
-///   box's axes and Nelder–Mead over small rotations, alternated until neither improves.
+///   box's axes and Nelder–Mead over small rotations (in the box's own frame), alternated
+///   until a round does not improve.
 ///
 /// Speed: the face normals are visited best-first by a lower bound (the best rectangle of a
 /// subset of the hull's vertices, extreme along 16 or, for hulls of over 3000 vertices, 64
 /// spread directions, whose own small hull is built with exact orientation signs), and the
 /// search stops when the next bound cannot beat the best box so far; a projection of the
 /// hull is a silhouette walk on its half-edge topology (plus two support ascents), measured
-/// first on every few of its vertices. A hull whose faces do not form a closed triangulated
-/// surface falls back to projecting every vertex. On the shared meshes (with the project's
-/// Quickhull) the whole call, hull included, takes about 1/100 of Open3D's
-/// `get_minimal_oriented_bounding_box` and finds boxes no larger (see the `bound_obb` bench).
+/// first on every few of its vertices. Each walk is checked (every edge of the projected
+/// polygon must lie on a supporting line: its first vertex no lower than its neighbours along
+/// the edge's outward normal), and a walk that fails the check, or a hull whose faces do not
+/// form a closed triangulated surface, falls back to projecting every vertex; so no score
+/// rests on a silhouette that rounding made wrong. The `bound_tight` bench times the call
+/// against 1/100 of Open3D's `get_minimal_oriented_bounding_box` per shared mesh.
+///
+/// A solid hull flat up to rounding (no thicker than `64·ε` times its largest coordinate:
+/// flat input rotated) is treated as flat input: the least-area rectangle in the plane of
+/// its largest face, times its thickness.
 ///
 /// The optimum over face-flush boxes is exact for the given hull (up to `f64` rounding); the
 /// refinement only improves on it, but it is a local search, so the result is not certified
@@ -164,8 +171,16 @@ fn tight_axes(hv: &[DVec3], hull: &Hull, crit: ObbCriterion) -> [DVec3; 3] {
             seeds.push(a);
         }
     }
+    // Each seed scored; only the best descends (it sets the first bound of the face search).
+    let mut seed_best: Option<(Score, [DVec3; 3])> = None;
     for a in seeds {
-        push_top(&mut top, score_axes(hv, &a, crit), a);
+        let s = score_axes(hv, &a, crit);
+        push_top(&mut top, s, a);
+        if seed_best.is_none_or(|b| less(s, b.0)) {
+            seed_best = Some((s, a));
+        }
+    }
+    if let Some((_, a)) = seed_best {
         let (s, b) = descend(shape, a, crit, &mut sc, 12);
         push_top(&mut top, s, b);
     }
@@ -259,11 +274,11 @@ fn tight_axes(hv: &[DVec3], hull: &Hull, crit: ObbCriterion) -> [DVec3; 3] {
             bound = s;
         }
     }
+    // Scores from silhouettes are exact up to rounding; re-score on the vertices. Each of the
+    // best few is refined (a refinement stops as soon as a round does not improve).
     for (_, a) in top {
-        // Scores from silhouettes are exact up to rounding; re-score on the vertices.
         consider(score_axes(hv, &a, crit), a, &mut best);
         let r = refine(shape, a, crit, &mut sc, 2, 80);
-        // Scores from silhouettes are exact up to rounding; re-score on the vertices.
         consider(score_axes(hv, &r.1, crit), r.1, &mut best);
     }
     best.1
