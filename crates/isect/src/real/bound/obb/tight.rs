@@ -261,11 +261,12 @@ fn tight_axes(hv: &[DVec3], hull: &Hull, crit: ObbCriterion) -> [DVec3; 3] {
         } else {
             hints
         };
-        // Start the support ascents near the answers: the subset's extremes, and the face
-        // itself for the lower end.
-        sc.hint = hints[0] as usize;
+        // Start the support ascents near the answers: the face itself for the upper end
+        // along its normal (it is the answer), the subset's extremes for the lower end and
+        // along the frame's first in-plane axis.
+        sc.hint = normals[i].1 as usize;
         sc.hint_u = hints[1] as usize;
-        sc.hint2 = normals[i].1 as usize;
+        sc.hint2 = hints[0] as usize;
         let Some((s, a)) = rotate_about_below(shape, &ax, 0, crit, &mut sc, bound) else {
             continue;
         };
@@ -311,8 +312,8 @@ fn area_bound(t: &Topo, n: DVec3, crit: ObbCriterion) -> Score {
 /// scores are recomputed from the vertices' extents (support ascent) so rounding in the walk
 /// cannot raise the bound above the exact one by more than `f64` rounding.
 ///
-/// Also returns the indices (into the shape's vertices) of the vertex extreme along the axis
-/// and along `axes[1]`, as starting points for the exact evaluation's ascents.
+/// Also returns the indices (into the shape's vertices) of the vertex lowest along the axis
+/// and highest along `axes[1]`, as starting points for the exact evaluation's ascents.
 fn lower_bound(
     sh: Shape,
     axes: &[DVec3; 3],
@@ -325,9 +326,9 @@ fn lower_bound(
         (f64::INFINITY, f64::NEG_INFINITY, 0, 0, f64::NEG_INFINITY);
     for (i, p) in pts.iter().enumerate() {
         let s = p.dot(w);
-        lo = lo.min(s);
-        if s > hi {
-            hi = s;
+        hi = hi.max(s);
+        if s < lo {
+            lo = s;
             iw = i;
         }
         let t = p.dot(axes[1]);
