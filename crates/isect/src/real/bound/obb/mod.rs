@@ -1024,16 +1024,12 @@ fn calipers(p: &[[f64; 2]], h: f64, crit: ObbCriterion) -> (Score, [f64; 2]) {
     fn dot(a: [f64; 2], b: [f64; 2]) -> f64 {
         a[0] * b[0] + a[1] * b[1]
     }
+    // Edge vectors are not normalized: the pointer moves compare projections on one
+    // direction (scale-free), and lengths are divided by |d| only where a score is formed.
     let edge = |i: usize| {
         let a = p[i];
         let b = p[if i + 1 == m { 0 } else { i + 1 }];
-        let d = [b[0] - a[0], b[1] - a[1]];
-        let l = (d[0] * d[0] + d[1] * d[1]).sqrt();
-        if l > 0.0 {
-            [d[0] / l, d[1] / l]
-        } else {
-            [1.0, 0.0]
-        }
+        [b[0] - a[0], b[1] - a[1]]
     };
     let next = |i: usize| if i + 1 == m { 0 } else { i + 1 };
     let e = edge(0);
@@ -1050,9 +1046,13 @@ fn calipers(p: &[[f64; 2]], h: f64, crit: ObbCriterion) -> (Score, [f64; 2]) {
             kn = i;
         }
     }
-    let mut best = (score_of(DVec3::splat(f64::INFINITY), crit), e);
+    let mut best = (score_of(DVec3::splat(f64::INFINITY), crit), [1.0, 0.0]);
     for i in 0..m {
         let e = edge(i);
+        let l2 = dot(e, e);
+        if !(l2 > 0.0) {
+            continue;
+        }
         let nrm = [-e[1], e[0]];
         let mut steps = 0;
         while steps < m && dot(p[next(jmax)], e) >= dot(p[jmax], e) {
@@ -1071,9 +1071,14 @@ fn calipers(p: &[[f64; 2]], h: f64, crit: ObbCriterion) -> (Score, [f64; 2]) {
         }
         let a = dot(p[jmax], e) - dot(p[jmin], e);
         let b = dot(p[kn], nrm) - dot(p[i], nrm);
-        let s = score_of(DVec3::new(a, b, h), crit);
+        // Volume: skip the square root unless this edge can be the best.
+        if matches!(crit, ObbCriterion::Volume) && a * b / l2 * h > best.0 .0 {
+            continue;
+        }
+        let l = l2.sqrt();
+        let s = score_of(DVec3::new(a / l, b / l, h), crit);
         if less(s, best.0) {
-            best = (s, e);
+            best = (s, [e[0] / l, e[1] / l]);
         }
     }
     best
@@ -1084,6 +1089,9 @@ fn calipers(p: &[[f64; 2]], h: f64, crit: ObbCriterion) -> (Score, [f64; 2]) {
 struct Scratch {
     proj: Vec<[f64; 2]>,
     hull: Vec<[f64; 2]>,
+    /// The polytope vertex of each entry of `proj` and of `hull` (silhouette walks only).
+    proj_idx: Vec<u32>,
+    hull_idx: Vec<u32>,
     stamp: Vec<u32>,
     epoch: u32,
     hint: usize,
@@ -1176,6 +1184,8 @@ struct Topo {
     nb: Vec<u32>,
     /// Outgoing half-edge of each adjacency entry (`nb[j]` is its head).
     out: Vec<u32>,
+    /// The largest coordinate magnitude (for rounding tolerances).
+    scale: f64,
 }
 
 impl Topo {
@@ -1246,7 +1256,9 @@ impl Topo {
                 (b - a).cross(c - a)
             })
             .collect();
+        let scale = v.iter().fold(0.0f64, |m, p| m.max(p.abs().max_element()));
         Some(Topo {
+            scale,
             v: v.to_vec(),
             f: faces.to_vec(),
             fnorm,
@@ -1342,6 +1354,7 @@ impl Topo {
             return false;
         }
         sc.proj.clear();
+        sc.proj_idx.clear();
         let mut h = startp;
         let limit = 3 * nf;
         let mut steps = 0;
@@ -1349,6 +1362,7 @@ impl Topo {
             let a = self.f[face(h)][(h % 3) as usize] as usize;
             let p = self.v[a];
             sc.proj.push([p.dot(u), p.dot(v)]);
+            sc.proj_idx.push(a as u32);
             let mut g = next(h);
             let mut guard = 0;
             while front(face(self.twin[g as usize])) {
@@ -1367,7 +1381,43 @@ impl Topo {
                 return false;
             }
         }
-        convexify(&sc.proj, &mut sc.hull);
+        convexify(&sc.proj, &sc.proj_idx, &mut sc.hull, &mut sc.hull_idx);
+        self.supports(u, v, &sc.hull, &sc.hull_idx)
+    }
+
+    /// Checks that every edge of the convex CCW polygon `poly` (projections on `(u, v)` of the
+    /// vertices `idx`) lies on a supporting line of the polytope's projection: the edge's
+    /// first vertex must be at least as far along the edge's outward normal as each of its
+    /// neighbours (up to rounding), which on a convex polytope makes it the farthest vertex of
+    /// all. Then the polygon is the projection (its vertices are projected vertices, and no
+    /// vertex lies outside it). A walk misled by rounding (faces nearly edge-on classified
+    /// inconsistently, so the front faces are not one disk) fails this check.
+    fn supports(&self, u: DVec3, v: DVec3, poly: &[[f64; 2]], idx: &[u32]) -> bool {
+        let m = poly.len();
+        if m < 3 || idx.len() != m {
+            return false;
+        }
+        let tol = 64.0 * f64::EPSILON * self.scale;
+        for i in 0..m {
+            let a = poly[i];
+            let b = poly[if i + 1 == m { 0 } else { i + 1 }];
+            let d = [b[0] - a[0], b[1] - a[1]];
+            let l = (d[0] * d[0] + d[1] * d[1]).sqrt();
+            if !(l > 0.0) {
+                return false;
+            }
+            let dir = u * (d[1] / l) - v * (d[0] / l);
+            let ia = idx[i] as usize;
+            let Some(&pa) = self.v.get(ia) else {
+                return false;
+            };
+            let top = pa.dot(dir) + tol;
+            for j in self.start[ia]..self.start[ia + 1] {
+                if self.v[self.nb[j as usize] as usize].dot(dir) > top {
+                    return false;
+                }
+            }
+        }
         true
     }
 }
@@ -1375,9 +1425,12 @@ impl Topo {
 /// A convex, counter-clockwise polygon from a counter-clockwise cycle that is convex up to
 /// rounding: a Graham scan over the cycle from its lowest vertex (drops repeated, collinear
 /// and reflex vertices).
-fn convexify(cyc: &[[f64; 2]], out: &mut Vec<[f64; 2]>) {
+/// `idx` holds a label per cycle vertex (the polytope vertex it projects); the labels of the
+/// kept vertices go to `out_idx`.
+fn convexify(cyc: &[[f64; 2]], idx: &[u32], out: &mut Vec<[f64; 2]>, out_idx: &mut Vec<u32>) {
     out.clear();
-    let n = cyc.len();
+    out_idx.clear();
+    let n = cyc.len().min(idx.len());
     if n == 0 {
         return;
     }
@@ -1388,16 +1441,20 @@ fn convexify(cyc: &[[f64; 2]], out: &mut Vec<[f64; 2]>) {
         }
     }
     for j in 0..n {
-        let p = cyc[(s + j) % n];
+        let k = (s + j) % n;
+        let p = cyc[k];
         while out.len() >= 2 && cross2(out[out.len() - 2], out[out.len() - 1], p) <= 0.0 {
             out.pop();
+            out_idx.pop();
         }
         if out.last() != Some(&p) {
             out.push(p);
+            out_idx.push(idx[k]);
         }
     }
     while out.len() >= 3 && cross2(out[out.len() - 2], out[out.len() - 1], out[0]) <= 0.0 {
         out.pop();
+        out_idx.pop();
     }
 }
 
@@ -1612,7 +1669,10 @@ fn nelder_mead(
     step: f64,
     max_evals: usize,
 ) -> (Score, [DVec3; 3]) {
-    let f = |w: DVec3| score_axes(pts, &rotated(&axes, w), crit);
+    // Rotation vectors in the box's own frame, so the search does not depend on how the
+    // input is oriented.
+    let world = |w: DVec3| axes[0] * w.x + axes[1] * w.y + axes[2] * w.z;
+    let f = |w: DVec3| score_axes(pts, &rotated(&axes, world(w)), crit);
     let mut xs = [
         DVec3::ZERO,
         DVec3::X * step,
@@ -1684,7 +1744,7 @@ fn nelder_mead(
             b = i;
         }
     }
-    (fs[b], orthonormalize(rotated(&axes, xs[b])))
+    (fs[b], orthonormalize(rotated(&axes, world(xs[b]))))
 }
 
 /// The points that can fix the box's extents under rotations up to about `phi` radians: those

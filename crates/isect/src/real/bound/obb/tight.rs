@@ -28,17 +28,24 @@ pub fn tight_area(points: &[Vec3]) -> Result<Obb, BoundError> {
 ///   exactly by rotating calipers on the projected hull (this contains every box with a face
 ///   flush with a hull face, in particular each frame Open3D's minimal OBB tries);
 /// - then local refinement of the best few: coordinate descent of exact rotations about the
-///   box's axes and Nelder–Mead over small rotations, alternated until neither improves.
+///   box's axes and Nelder–Mead over small rotations (in the box's own frame), alternated
+///   until a round does not improve.
 ///
 /// Speed: the face normals are visited best-first by a lower bound (the best rectangle of a
 /// subset of the hull's vertices, extreme along 16 or, for hulls of over 3000 vertices, 64
 /// spread directions, whose own small hull is built with exact orientation signs), and the
 /// search stops when the next bound cannot beat the best box so far; a projection of the
 /// hull is a silhouette walk on its half-edge topology (plus two support ascents), measured
-/// first on every few of its vertices. A hull whose faces do not form a closed triangulated
-/// surface falls back to projecting every vertex. On the shared meshes (with the project's
-/// Quickhull) the whole call, hull included, takes about 1/100 of Open3D's
-/// `get_minimal_oriented_bounding_box` and finds boxes no larger (see the `bound_obb` bench).
+/// first on every few of its vertices. Each walk is checked (every edge of the projected
+/// polygon must lie on a supporting line: its first vertex no lower than its neighbours along
+/// the edge's outward normal), and a walk that fails the check, or a hull whose faces do not
+/// form a closed triangulated surface, falls back to projecting every vertex; so no score
+/// rests on a silhouette that rounding made wrong. The `bound_tight` bench times the call
+/// against 1/100 of Open3D's `get_minimal_oriented_bounding_box` per shared mesh.
+///
+/// A solid hull flat up to rounding (no thicker than `64·ε` times its largest coordinate:
+/// flat input rotated) is treated as flat input: the least-area rectangle in the plane of
+/// its largest face, times its thickness.
 ///
 /// The optimum over face-flush boxes is exact for the given hull (up to `f64` rounding); the
 /// refinement only improves on it, but it is a local search, so the result is not certified
@@ -119,6 +126,9 @@ fn tight_axes(hv: &[DVec3], hull: &Hull, crit: ObbCriterion) -> [DVec3; 3] {
         }
         return best.1;
     }
+    if let Some(ax) = thin_axes(hv, hull, crit, &mut sc) {
+        return ax;
+    }
     let topo = Topo::new(hv, &hull.faces);
     let shape = match &topo {
         Some(t) => Shape::Hull(t),
@@ -161,8 +171,16 @@ fn tight_axes(hv: &[DVec3], hull: &Hull, crit: ObbCriterion) -> [DVec3; 3] {
             seeds.push(a);
         }
     }
+    // Each seed scored; only the best descends (it sets the first bound of the face search).
+    let mut seed_best: Option<(Score, [DVec3; 3])> = None;
     for a in seeds {
-        push_top(&mut top, score_axes(hv, &a, crit), a);
+        let s = score_axes(hv, &a, crit);
+        push_top(&mut top, s, a);
+        if seed_best.is_none_or(|b| less(s, b.0)) {
+            seed_best = Some((s, a));
+        }
+    }
+    if let Some((_, a)) = seed_best {
         let (s, b) = descend(shape, a, crit, &mut sc, 12);
         push_top(&mut top, s, b);
     }
@@ -243,11 +261,12 @@ fn tight_axes(hv: &[DVec3], hull: &Hull, crit: ObbCriterion) -> [DVec3; 3] {
         } else {
             hints
         };
-        // Start the support ascents near the answers: the subset's extremes, and the face
-        // itself for the lower end.
-        sc.hint = hints[0] as usize;
+        // Start the support ascents near the answers: the face itself for the upper end
+        // along its normal (it is the answer), the subset's extremes for the lower end and
+        // along the frame's first in-plane axis.
+        sc.hint = normals[i].1 as usize;
         sc.hint_u = hints[1] as usize;
-        sc.hint2 = normals[i].1 as usize;
+        sc.hint2 = hints[0] as usize;
         let Some((s, a)) = rotate_about_below(shape, &ax, 0, crit, &mut sc, bound) else {
             continue;
         };
@@ -256,10 +275,11 @@ fn tight_axes(hv: &[DVec3], hull: &Hull, crit: ObbCriterion) -> [DVec3; 3] {
             bound = s;
         }
     }
-    for (s, a) in top {
-        consider(s, a, &mut best);
+    // Scores from silhouettes are exact up to rounding; re-score on the vertices. Each of the
+    // best few is refined (a refinement stops as soon as a round does not improve).
+    for (_, a) in top {
+        consider(score_axes(hv, &a, crit), a, &mut best);
         let r = refine(shape, a, crit, &mut sc, 2, 80);
-        // Scores from silhouettes are exact up to rounding; re-score on the vertices.
         consider(score_axes(hv, &r.1, crit), r.1, &mut best);
     }
     best.1
@@ -292,8 +312,8 @@ fn area_bound(t: &Topo, n: DVec3, crit: ObbCriterion) -> Score {
 /// scores are recomputed from the vertices' extents (support ascent) so rounding in the walk
 /// cannot raise the bound above the exact one by more than `f64` rounding.
 ///
-/// Also returns the indices (into the shape's vertices) of the vertex extreme along the axis
-/// and along `axes[1]`, as starting points for the exact evaluation's ascents.
+/// Also returns the indices (into the shape's vertices) of the vertex lowest along the axis
+/// and highest along `axes[1]`, as starting points for the exact evaluation's ascents.
 fn lower_bound(
     sh: Shape,
     axes: &[DVec3; 3],
@@ -306,9 +326,9 @@ fn lower_bound(
         (f64::INFINITY, f64::NEG_INFINITY, 0, 0, f64::NEG_INFINITY);
     for (i, p) in pts.iter().enumerate() {
         let s = p.dot(w);
-        lo = lo.min(s);
-        if s > hi {
-            hi = s;
+        hi = hi.max(s);
+        if s < lo {
+            lo = s;
             iw = i;
         }
         let t = p.dot(axes[1]);
@@ -324,4 +344,51 @@ fn lower_bound(
         _ => rotate_about(Shape::Points(pts), axes, 0, crit, sc).0,
     };
     (s, iw, iu)
+}
+
+/// The axes for a hull that is flat up to rounding (a flat set rotated, or rounded to the
+/// twin: a solid hull no thicker than `64·ε·s`, `s` its largest coordinate magnitude, `ε` the
+/// twin's epsilon): the normal of its largest face, and the least-area rectangle of the
+/// projection in that plane (rotating calipers). `None` when the hull is thicker.
+///
+/// Such a slab's thickness is rounding noise; a least-volume search would trade in-plane area
+/// for a noise-thin axis, so the box is taken as its least-area rectangle times its thickness,
+/// as for exactly flat input.
+fn thin_axes(
+    hv: &[DVec3],
+    hull: &Hull,
+    crit: ObbCriterion,
+    sc: &mut Scratch,
+) -> Option<[DVec3; 3]> {
+    let mut n = DVec3::ZERO;
+    for f in &hull.faces {
+        let (Some(&a), Some(&b), Some(&c)) = (
+            hv.get(f[0] as usize),
+            hv.get(f[1] as usize),
+            hv.get(f[2] as usize),
+        ) else {
+            continue;
+        };
+        let m = (b - a).cross(c - a);
+        if m.length_squared() > n.length_squared() {
+            n = m;
+        }
+    }
+    let n = normalize_or_zero(n);
+    if n == DVec3::ZERO {
+        return None;
+    }
+    let (mut lo, mut hi, mut scale) = (f64::INFINITY, f64::NEG_INFINITY, 0.0f64);
+    for &p in hv {
+        let s = p.dot(n);
+        lo = lo.min(s);
+        hi = hi.max(s);
+        scale = scale.max(p.abs().max_element());
+    }
+    if !(hi - lo <= 64.0 * (Real::EPSILON as f64) * scale) {
+        return None;
+    }
+    let u0 = any_perp(n);
+    let ax = [n, u0, n.cross(u0)];
+    Some(rotate_about(Shape::Points(hv), &ax, 0, crit, sc).1)
 }
