@@ -18,12 +18,13 @@ use isect::f32::Vec3;
 use rand::{Rng, SeedableRng};
 use std::hint::black_box;
 
-const METHODS: [&str; 7] = [
+const METHODS: [&str; 8] = [
     "pca",
     "pca_hull",
     "dito14",
     "dito26",
     "fast",
+    "fast_f64",
     "tight",
     "tight_area",
 ];
@@ -69,13 +70,35 @@ fn apply(r: &[[f64; 3]; 3], p: [f64; 3]) -> Vec3 {
     Vec3::new(f(0) as f32, f(1) as f32, f(2) as f32)
 }
 
-fn area(b: &Obb) -> f64 {
-    let h = [b.half.x as f64, b.half.y as f64, b.half.z as f64];
+/// A box's half-extents in `f64`, whichever twin built it.
+#[derive(Clone, Copy)]
+struct Half([f64; 3]);
+
+impl From<&Obb> for Half {
+    fn from(b: &Obb) -> Half {
+        Half([b.half.x as f64, b.half.y as f64, b.half.z as f64])
+    }
+}
+
+impl From<&isect::f64::geom::Obb> for Half {
+    fn from(b: &isect::f64::geom::Obb) -> Half {
+        Half([b.half.x, b.half.y, b.half.z])
+    }
+}
+
+fn area(b: &Half) -> f64 {
+    let h = b.0;
     8.0 * (h[0] * h[1] + h[1] * h[2] + h[2] * h[0])
 }
 
-fn volume(b: &Obb) -> f64 {
-    8.0 * b.half.x as f64 * b.half.y as f64 * b.half.z as f64
+fn volume(b: &Half) -> f64 {
+    let h = b.0;
+    8.0 * h[0] * h[1] * h[2]
+}
+
+/// The `f64` twin's fast box of the same (f32-valued) points.
+fn run_f64(pts: &[isect::f64::Vec3]) -> isect::f64::geom::Obb {
+    isect::f64::bound::obb::fast(pts).expect("obb")
 }
 
 fn run(method: &str, pts: &[Vec3]) -> Obb {
@@ -93,7 +116,7 @@ fn run(method: &str, pts: &[Vec3]) -> Obb {
 }
 
 /// CPU seconds per call, repeating until at least `budget` CPU seconds.
-fn time(budget: f64, mut f: impl FnMut() -> Obb) -> (f64, Obb) {
+fn time<T>(budget: f64, mut f: impl FnMut() -> T) -> (f64, T) {
     let start = cpu_time::ProcessTime::now();
     let mut n = 0u32;
     let mut last;
@@ -130,6 +153,12 @@ fn main() {
     if files.is_empty() {
         return;
     }
+    // `ISECT_OBB_METHODS=fast,fast_f64,tight_area` runs only those methods (the ratios are
+    // then to the tightest of those).
+    let only: Option<Vec<String>> = std::env::var("ISECT_OBB_METHODS")
+        .ok()
+        .map(|v| v.split(',').map(str::to_string).collect());
+    let on = |m: &str| only.as_ref().is_none_or(|o| o.iter().any(|x| x == m));
     let rots = rotations();
     let mut total: Vec<Acc> = vec![Acc::default(); METHODS.len()];
     for path in files {
@@ -147,11 +176,25 @@ fn main() {
         let mut acc: Vec<Acc> = vec![Acc::default(); METHODS.len()];
         for r in &rots {
             let pts: Vec<Vec3> = base.iter().map(|&p| apply(r, p)).collect();
-            let mut boxes = Vec::new();
+            let pts64: Vec<isect::f64::Vec3> = pts
+                .iter()
+                .map(|p| isect::f64::Vec3::new(p.x as f64, p.y as f64, p.z as f64))
+                .collect();
+            let mut boxes: Vec<Half> = Vec::new();
             for (mi, m) in METHODS.iter().enumerate() {
+                if !on(m) {
+                    boxes.push(Half([f64::INFINITY; 3]));
+                    continue;
+                }
                 let heavy = matches!(*m, "tight" | "tight_area" | "pca_hull");
                 let budget = if heavy { 0.0 } else { 0.003 };
-                let (secs, b) = time(budget, || run(m, &pts));
+                let (secs, b) = if *m == "fast_f64" {
+                    let (s, b) = time(budget, || run_f64(&pts64));
+                    (s, Half::from(&b))
+                } else {
+                    let (s, b) = time(budget, || run(m, &pts));
+                    (s, Half::from(&b))
+                };
                 acc[mi].ns.push(secs * 1e9 / n as f64);
                 acc[mi].secs += secs;
                 acc[mi].verts += n as f64;
@@ -159,7 +202,7 @@ fn main() {
             }
             if std::ptr::eq(r, &rots[0]) {
                 for (mi, m) in METHODS.iter().enumerate() {
-                    if m.starts_with("tight") {
+                    if m.starts_with("tight") && on(m) {
                         println!(
                             "DETAIL bound_obb {m:<10} {name:<14} as supplied: volume {:.9e} area {:.9e} time {:.3} ms",
                             volume(&boxes[mi]),
@@ -181,6 +224,9 @@ fn main() {
             }
         }
         for (mi, m) in METHODS.iter().enumerate() {
+            if !on(m) {
+                continue;
+            }
             let a = &acc[mi];
             let (am, ax) = mean_max(&a.area);
             let (vm, vx) = mean_max(&a.vol);
@@ -204,6 +250,9 @@ fn main() {
         }
     }
     for (mi, m) in METHODS.iter().enumerate() {
+        if !on(m) {
+            continue;
+        }
         let a = &total[mi];
         let (am, ax) = mean_max(&a.area);
         let (vm, vx) = mean_max(&a.vol);

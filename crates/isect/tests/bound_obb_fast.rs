@@ -1,0 +1,385 @@
+//! The default fast OBB, `bound::obb::fast` (RTR4 §22.3.4), both twins.
+//!
+//! - Containment is exact on every input: `|(p − c)·a_i| ≤ h_i` with the stored values,
+//!   checked in rationals (a float filter with a proven error bound decides the clear cases;
+//!   anything within the bound goes to `support::q`), zero tolerance. Axes pass `Obb::new`.
+//! - Degenerate and extreme inputs: one point, two points, duplicates, collinear, flat (zero
+//!   half-extent along an axis-aligned normal), huge, tiny and mixed magnitudes, large clouds
+//!   (so the refinement's budget grows), coordinates near the largest finite value (a box or
+//!   `BoundError::Overflow`, never a panic).
+//! - Quality on the shared meshes (skipped with a message when they are absent): surface area
+//!   relative to the tightest box known (`tight_area`, `tight`, `fast` itself), as supplied and
+//!   under fixed rotations: mean ≤ 1.04 and every case ≤ 1.12.
+#[path = "support/obj_points.rs"]
+mod obj_points;
+mod support;
+
+use support::q::*;
+
+/// Exact check of `|(p − c)·a| ≤ h` for f64 values (every f32 is one too).
+fn within(p: [f64; 3], c: [f64; 3], a: [f64; 3], h: f64) -> bool {
+    let tiny = |x: f64| x != 0.0 && x.abs() < 1e-280;
+    let any_tiny = (0..3).any(|j| tiny(p[j]) || tiny(c[j]) || tiny(a[j])) || tiny(h);
+    if !any_tiny {
+        let mut t = 0.0;
+        let mut mag = 0.0;
+        for j in 0..3 {
+            t += (p[j] - c[j]) * a[j];
+            mag += (p[j].abs() + c[j].abs()) * a[j].abs();
+        }
+        let err = 8.0 * f64::EPSILON * mag;
+        if t.is_finite() && err.is_finite() {
+            if t.abs() + err <= h {
+                return true;
+            }
+            if t.abs() - err > h {
+                return false;
+            }
+        }
+    }
+    let v = dot(&sub(&q3(p), &q3(c)), &q3(a));
+    abs(&v) <= q(h)
+}
+
+/// A deterministic pseudo-random sequence in [0, 1).
+fn lcg(seed: &mut u64) -> f64 {
+    *seed = seed
+        .wrapping_mul(6364136223846793005)
+        .wrapping_add(1442695040888963407);
+    (*seed >> 11) as f64 / (1u64 << 53) as f64
+}
+
+fn rot(q: [f64; 4]) -> [[f64; 3]; 3] {
+    let n = q.iter().map(|x| x * x).sum::<f64>().sqrt();
+    let [w, x, y, z] = q.map(|c| c / n);
+    [
+        [
+            1.0 - 2.0 * (y * y + z * z),
+            2.0 * (x * y - w * z),
+            2.0 * (x * z + w * y),
+        ],
+        [
+            2.0 * (x * y + w * z),
+            1.0 - 2.0 * (x * x + z * z),
+            2.0 * (y * z - w * x),
+        ],
+        [
+            2.0 * (x * z - w * y),
+            2.0 * (y * z + w * x),
+            1.0 - 2.0 * (x * x + y * y),
+        ],
+    ]
+}
+
+fn apply(r: &[[f64; 3]; 3], p: [f64; 3]) -> [f64; 3] {
+    let g = |i: usize| r[i][0] * p[0] + r[i][1] * p[1] + r[i][2] * p[2];
+    [g(0), g(1), g(2)]
+}
+
+/// A random rotation from the sequence.
+fn random_rot(s: &mut u64) -> [[f64; 3]; 3] {
+    loop {
+        let q = [lcg(s) - 0.5, lcg(s) - 0.5, lcg(s) - 0.5, lcg(s) - 0.5];
+        if q.iter().map(|x| x * x).sum::<f64>() > 1e-3 {
+            return rot(q);
+        }
+    }
+}
+
+macro_rules! twin {
+    ($m:ident, $T:ident) => {
+        mod $m {
+            use super::{apply, lcg, obj_points, random_rot, rot, within};
+            use isect::$T::bound::obb;
+            use isect::$T::geom::Obb;
+            use isect::$T::{Real, Vec3};
+            use isect::BoundError;
+            use proptest::prelude::*;
+
+            fn v(p: [f64; 3]) -> Vec3 {
+                Vec3::new(p[0] as Real, p[1] as Real, p[2] as Real)
+            }
+            fn pts(a: &[[f64; 3]]) -> Vec<Vec3> {
+                a.iter().map(|&p| v(p)).collect()
+            }
+            fn f(p: Vec3) -> [f64; 3] {
+                [p.x as f64, p.y as f64, p.z as f64]
+            }
+            fn area(b: &Obb) -> f64 {
+                let h = [b.half.x as f64, b.half.y as f64, b.half.z as f64];
+                8.0 * (h[0] * h[1] + h[1] * h[2] + h[2] * h[0])
+            }
+
+            /// Valid axes and exact containment of every point.
+            fn check(name: &str, b: &Obb, p: &[Vec3]) {
+                assert!(
+                    Obb::new(b.center, b.axes, b.half).is_ok(),
+                    "{name}: axes or extents invalid: {b:?}"
+                );
+                let c = f(b.center);
+                for (i, &x) in p.iter().enumerate() {
+                    for k in 0..3 {
+                        assert!(
+                            within(f(x), c, f(b.axes[k]), b.half[k] as f64),
+                            "{name}: point {i} {x:?} outside along axis {k}: {b:?}"
+                        );
+                    }
+                }
+            }
+
+            /// The fast box of `a`, checked.
+            fn fast_checked(name: &str, a: &[[f64; 3]]) -> Obb {
+                let p = pts(a);
+                let b = obb::fast(&p).unwrap_or_else(|e| panic!("{name}: {e:?}"));
+                check(name, &b, &p);
+                b
+            }
+
+            proptest! {
+                #![proptest_config(ProptestConfig::with_cases(64))]
+
+                #[test]
+                fn containment_random(
+                    a in proptest::collection::vec(super::support::gen::vec3(), 1..80)
+                ) {
+                    fast_checked("random", &a);
+                }
+
+                #[test]
+                fn containment_hard_magnitudes(
+                    a in proptest::collection::vec(super::support::gen::vec3_hard(), 1..40)
+                ) {
+                    fast_checked("hard", &a);
+                }
+
+                #[test]
+                fn containment_rotated_slabs(
+                    q in super::support::gen::quaternion(),
+                    e in [0.001f64..5.0, 0.001f64..5.0, 0.0f64..5.0],
+                    n in 1usize..400,
+                    scale in prop_oneof![Just(1.0f64), Just(1e-20), Just(1e20), Just(3.0e-12)],
+                    seed in 0u64..10_000,
+                ) {
+                    // Needles, slabs and bricks of up to 400 points (the refinement's budget
+                    // depends on the count), at several magnitudes.
+                    let r = rot(q);
+                    let mut s = seed;
+                    let a: Vec<[f64; 3]> = (0..n)
+                        .map(|_| {
+                            let u = [lcg(&mut s) - 0.5, lcg(&mut s) - 0.5, lcg(&mut s) - 0.5];
+                            let w = apply(&r, [u[0] * e[0], u[1] * e[1], u[2] * e[2]]);
+                            [w[0] * scale, w[1] * scale, w[2] * scale + 7.0 * scale]
+                        })
+                        .collect();
+                    fast_checked("slab", &a);
+                }
+
+                #[test]
+                fn containment_duplicated_subsets(
+                    base in proptest::collection::vec(super::support::gen::vec3(), 1..6),
+                    reps in 1usize..60,
+                ) {
+                    // Few distinct points, many copies: extremal points and face points repeat.
+                    let a: Vec<[f64; 3]> =
+                        (0..reps * base.len()).map(|i| base[i % base.len()]).collect();
+                    fast_checked("duplicates", &a);
+                }
+            }
+
+            #[test]
+            fn errors() {
+                assert_eq!(obb::fast(&[]), Err(BoundError::Empty));
+                let p = [Vec3::ZERO, Vec3::new(1.0, Real::NAN, 0.0), Vec3::ONE];
+                assert_eq!(obb::fast(&p), Err(BoundError::NonFinite { index: 1 }));
+                let p = [Vec3::ZERO, Vec3::ONE, Vec3::new(0.0, 0.0, Real::INFINITY)];
+                assert_eq!(obb::fast(&p), Err(BoundError::NonFinite { index: 2 }));
+            }
+
+            #[test]
+            fn degenerate_sets() {
+                let line: Vec<[f64; 3]> = (0..50)
+                    .map(|i| [i as f64 * 0.25, -0.5 * i as f64, 3.0 + i as f64])
+                    .collect();
+                let mut s = 5u64;
+                let disc: Vec<[f64; 3]> = (0..300)
+                    .map(|_| {
+                        let t = lcg(&mut s) * std::f64::consts::TAU;
+                        let r = lcg(&mut s).sqrt();
+                        [r * t.cos() + 4.0, 2.0 * r * t.sin() - 1.0, 0.0]
+                    })
+                    .collect();
+                let cases: Vec<(&str, Vec<[f64; 3]>)> = vec![
+                    ("one point", vec![[1.5, -2.0, 3.25]]),
+                    ("one point at the origin", vec![[0.0; 3]]),
+                    ("duplicates", vec![[1.0, 2.0, 3.0]; 70]),
+                    ("two points", vec![[0.0, 0.0, 0.0], [1.0, 2.0, 3.0]]),
+                    ("two points, axis", vec![[0.0, 0.0, 0.0], [0.0, 0.0, 5.0]]),
+                    ("collinear tilted", line.clone()),
+                    ("collinear, repeated", [line.clone(), line.clone()].concat()),
+                    ("flat disc z=0", disc.clone()),
+                    ("flat x=2", disc.iter().map(|p| [2.0, p[0], p[1]]).collect()),
+                    (
+                        "flat tilted",
+                        disc.iter()
+                            .map(|p| [p[0], p[1], 0.5 * p[0] - p[1]])
+                            .collect(),
+                    ),
+                    (
+                        "huge",
+                        disc.iter()
+                            .map(|p| [p[0] * 1e20, p[1] * 1e20, p[0] * 3e19])
+                            .collect(),
+                    ),
+                    (
+                        "tiny",
+                        disc.iter()
+                            .map(|p| [p[0] * 1e-20, p[1] * 1e-20, p[0] * 3e-21])
+                            .collect(),
+                    ),
+                    (
+                        "tiny offset from huge",
+                        line.iter().map(|p| [1e15 + p[0], p[1], p[2]]).collect(),
+                    ),
+                    (
+                        "mixed magnitudes",
+                        vec![
+                            [1e-30, 0.0, 0.0],
+                            [1e10, 1.0, -1e-25],
+                            [0.0, 1e-5, 2.0],
+                            [-3.0, 1e12, 1e-40],
+                        ],
+                    ),
+                ];
+                for (name, a) in &cases {
+                    let b = fast_checked(name, a);
+                    let p = pts(a);
+                    let flat_z = p.iter().all(|x| x.z == p[0].z);
+                    let flat_x = p.iter().all(|x| x.x == p[0].x);
+                    if flat_z || flat_x {
+                        assert_eq!(b.half.min_element(), 0.0, "{name}: {b:?}");
+                    }
+                    if p.iter().all(|x| *x == p[0]) {
+                        assert_eq!(b.half, Vec3::ZERO, "{name}: {b:?}");
+                    }
+                }
+            }
+
+            /// Coordinates near the largest finite value: a contained box or `Overflow`.
+            #[test]
+            fn near_overflow() {
+                let m = Real::MAX as f64;
+                let cases = [
+                    vec![[m, m, m], [-m, -m, -m]],
+                    vec![
+                        [m * 0.9, 0.0, 0.0],
+                        [-m * 0.9, 1.0, 0.0],
+                        [0.0, m * 0.5, -m * 0.7],
+                    ],
+                    vec![
+                        [m, 0.0, 0.0],
+                        [m * 0.99, 1.0, 2.0],
+                        [m * 0.98, -1.0, 0.5],
+                        [m, 3.0, 1.0],
+                    ],
+                ];
+                for (i, a) in cases.iter().enumerate() {
+                    let p = pts(a);
+                    match obb::fast(&p) {
+                        Ok(b) => check(&format!("near overflow {i}"), &b, &p),
+                        Err(BoundError::Overflow { .. }) => {}
+                        Err(e) => panic!("near overflow {i}: {e:?}"),
+                    }
+                }
+            }
+
+            /// A rotated box's corners plus interior points: the corners are extremal, so the
+            /// fast box finds the box itself (up to the rounding of the points).
+            #[test]
+            fn known_optimum_rotated_box() {
+                let mut s = 17u64;
+                for case in 0..24 {
+                    let r = random_rot(&mut s);
+                    let e = [
+                        0.5 + 3.0 * lcg(&mut s),
+                        0.5 + 2.0 * lcg(&mut s),
+                        0.2 + lcg(&mut s),
+                    ];
+                    let mut a = Vec::new();
+                    for i in 0..8 {
+                        let c = [
+                            if i & 1 == 0 { -e[0] } else { e[0] },
+                            if i & 2 == 0 { -e[1] } else { e[1] },
+                            if i & 4 == 0 { -e[2] } else { e[2] },
+                        ];
+                        a.push(apply(&r, c));
+                    }
+                    for _ in 0..(40 + 150 * (case % 4)) {
+                        let u = [
+                            (2.0 * lcg(&mut s) - 1.0) * e[0] * 0.9,
+                            (2.0 * lcg(&mut s) - 1.0) * e[1] * 0.9,
+                            (2.0 * lcg(&mut s) - 1.0) * e[2] * 0.9,
+                        ];
+                        a.push(apply(&r, u));
+                    }
+                    let b = fast_checked("rotated box", &a);
+                    let ar = 8.0 * (e[0] * e[1] + e[1] * e[2] + e[2] * e[0]);
+                    assert!(
+                        area(&b) <= ar * 1.001,
+                        "case {case}: fast area {} vs {ar}",
+                        area(&b)
+                    );
+                }
+            }
+
+            /// The shared meshes, as supplied and under fixed rotations (two for meshes of up
+            /// to 20 000 vertices): containment, flat meshes flat, and the surface area within
+            /// the floor of the tightest box known (mean ≤ 1.04, each ≤ 1.12).
+            #[test]
+            fn shared_meshes_quality() {
+                let files = obj_points::mesh_files();
+                if files.is_empty() {
+                    println!("skip: no shared meshes, quality not checked");
+                    return;
+                }
+                let mut s = 0x0bbu64;
+                let mut ratios = Vec::new();
+                for path in &files {
+                    let name = path.file_name().unwrap().to_string_lossy().to_string();
+                    let base = obj_points::referenced_points(path);
+                    let flat = base.iter().all(|x| x[2] == 0.0);
+                    let nrot = if base.len() <= 20_000 { 2 } else { 0 };
+                    for k in 0..=nrot {
+                        let a: Vec<[f64; 3]> = if k == 0 {
+                            base.clone()
+                        } else {
+                            let r = random_rot(&mut s);
+                            base.iter().map(|&p| apply(&r, p)).collect()
+                        };
+                        let p = pts(&a);
+                        let b = obb::fast(&p).unwrap();
+                        check(&format!("{name}/{k}"), &b, &p);
+                        if flat && k == 0 {
+                            assert_eq!(b.half.min_element(), 0.0, "{name}: {b:?}");
+                        }
+                        let best = [obb::tight_area(&p), obb::tight(&p)]
+                            .iter()
+                            .map(|t| area(t.as_ref().unwrap()))
+                            .fold(area(&b), f64::min);
+                        let ratio = if best > 0.0 { area(&b) / best } else { 1.0 };
+                        assert!(ratio <= 1.12, "{name}, orientation {k}: area ratio {ratio}");
+                        ratios.push(ratio);
+                    }
+                }
+                let mean = ratios.iter().sum::<f64>() / ratios.len() as f64;
+                println!(
+                    "fast area ratio over {} cases: mean {mean:.4}",
+                    ratios.len()
+                );
+                assert!(mean <= 1.04, "mean area ratio {mean}");
+            }
+        }
+    };
+}
+
+twin!(f32_twin, f32);
+twin!(f64_twin, f64);
