@@ -1,6 +1,7 @@
 //! Quickhull on the shared meshes' referenced vertices (RTR4 §22.3.3), in process CPU time,
 //! single thread. Prints `TABLE bound_hull quickhull <mesh> <ms> ms <ns> ns/vertex` for the
-//! `f32` twin and `quickhull_f64` rows for the `f64` twin. Compare with Qhull by
+//! `f32` twin and `quickhull_f64` rows for the `f64` twin (`HULL_BENCH=name,name` runs only
+//! the rows whose label is listed). Compare with Qhull by
 //! `bench/hull_vs_qhull.py` (scipy.spatial.ConvexHull) on the same machine.
 
 #[path = "common_mesh.rs"]
@@ -9,12 +10,16 @@ mod common_mesh;
 use std::hint::black_box;
 use std::time::Duration;
 
-const MESHES: [(&str, &str); 6] = [
+const MESHES: [(&str, &str); 10] = [
+    ("suzanne", "suzanne.obj"),
+    ("fandisk", "fandisk.obj"),
+    ("cheburashka", "cheburashka.obj"),
+    ("beast", "beast.obj"),
     ("bunny", "stanford-bunny.obj"),
     ("horse", "horse.ply"),
+    ("nefertiti", "nefertiti.obj"),
     ("ogre", "ogre.obj"),
     ("igea", "igea.ply"),
-    ("nefertiti", "nefertiti.obj"),
     ("teapot", "teapot.obj"),
 ];
 
@@ -70,13 +75,35 @@ fn synthetic(budget: Duration) {
         }
     }
     for (label, p) in [("cube-grid", cube), ("sphere20k", sphere)] {
+        if !wanted(label) {
+            continue;
+        }
         let h = isect::f32::bound::hull::quickhull(&p).map(|h| h.vertices.len());
         println!("# {label}: {} points, hull vertices {h:?}", p.len());
         let ms = time_ms(budget, || isect::f32::bound::hull::quickhull(black_box(&p)));
         println!(
-            "TABLE bound_hull quickhull {label:<10} {ms:>9.3} ms {:>8.1} ns/vertex",
+            "TABLE bound_hull quickhull {label:<11} {ms:>9.3} ms {:>8.1} ns/vertex",
             ms * 1e6 / p.len() as f64
         );
+        let p64: Vec<isect::f64::Vec3> = p
+            .iter()
+            .map(|v| isect::f64::Vec3::new(v.x as f64, v.y as f64, v.z as f64))
+            .collect();
+        let ms = time_ms(budget, || {
+            isect::f64::bound::hull::quickhull(black_box(&p64))
+        });
+        println!(
+            "TABLE bound_hull quickhull_f64 {label:<11} {ms:>9.3} ms {:>8.1} ns/vertex",
+            ms * 1e6 / p.len() as f64
+        );
+    }
+}
+
+/// Whether the row `label` runs (all unless `HULL_BENCH` lists others).
+fn wanted(label: &str) -> bool {
+    match std::env::var("HULL_BENCH") {
+        Ok(v) => v.split(',').any(|x| x.trim() == label),
+        Err(_) => true,
     }
 }
 
@@ -87,6 +114,9 @@ fn main() {
         return;
     }
     for (label, file) in MESHES {
+        if !wanted(label) {
+            continue;
+        }
         let Some(mesh) = common_mesh::load(file) else {
             continue;
         };
@@ -110,14 +140,14 @@ fn main() {
             isect::f32::bound::hull::quickhull(black_box(&p32))
         });
         println!(
-            "TABLE bound_hull quickhull {label:<10} {ms:>9.3} ms {:>8.1} ns/vertex",
+            "TABLE bound_hull quickhull {label:<11} {ms:>9.3} ms {:>8.1} ns/vertex",
             ms * 1e6 / n as f64
         );
         let ms = time_ms(budget, || {
             isect::f64::bound::hull::quickhull(black_box(&p64))
         });
         println!(
-            "TABLE bound_hull quickhull_f64 {label:<10} {ms:>9.3} ms {:>8.1} ns/vertex",
+            "TABLE bound_hull quickhull_f64 {label:<11} {ms:>9.3} ms {:>8.1} ns/vertex",
             ms * 1e6 / n as f64
         );
     }

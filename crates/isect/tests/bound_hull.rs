@@ -664,6 +664,106 @@ fn medium_set() -> impl Strategy<Value = Vec<[f64; 3]>> {
     ]
 }
 
+/// Sets large enough for the prefilter: grid, coarse grid and random points, some in a
+/// thin shell, some repeated.
+fn large_set() -> impl Strategy<Value = Vec<[f64; 3]>> {
+    let base = prop_oneof![
+        prop::collection::vec(support::gen::vec3_grid(), 1100..1600),
+        prop::collection::vec(support::gen::vec3_coarse(), 1100..1600),
+        prop::collection::vec(support::gen::vec3_random(), 1100..1600),
+        prop::collection::vec(support::gen::vec3_coarse(), 40..80).prop_map(|pool| {
+            // Copies of a small pool, later copies first in places.
+            (0..1200)
+                .map(|k| pool[(k * 7 + k / 13) % pool.len()])
+                .collect()
+        }),
+    ];
+    (base, 0u32..3).prop_map(|(mut p, shell)| {
+        if shell == 1 {
+            // Pushed onto a sphere-like shell (rounded): most points near the hull.
+            for v in &mut p {
+                let l = dot(*v, *v).sqrt();
+                if l > 0.0 {
+                    *v = v.map(|x| (x / l) as f32 as f64);
+                }
+            }
+        }
+        p
+    })
+}
+
+/// Hand-made sets for the prefilter: cospherical, lattice, copies in every order, flat,
+/// collinear, tiny and huge coordinates, all above its size threshold.
+fn prefilter_sets() -> Vec<Vec<[f64; 3]>> {
+    let mut s = 29u64;
+    let mut sets = Vec::new();
+    sets.push(sphere_points(2500, 31));
+    // Exact lattice spheres (x² + y² + z² = r²), repeated, reversed.
+    let mut lat = Vec::new();
+    for r2 in [25i32, 50, 81, 169, 289] {
+        for x in -17i32..=17 {
+            for y in -17i32..=17 {
+                for z in -17i32..=17 {
+                    if x * x + y * y + z * z == r2 {
+                        lat.push([x as f64, y as f64, z as f64]);
+                    }
+                }
+            }
+        }
+    }
+    let mut lat2 = lat.clone();
+    lat2.reverse();
+    lat2.extend_from_slice(&lat);
+    lat2.extend_from_slice(&lat);
+    sets.push(lat2);
+    // The integer grid [0, 12]³ (most points on faces, edges and inside).
+    let mut g = Vec::new();
+    for x in 0..13 {
+        for y in 0..13 {
+            for z in 0..13 {
+                g.push([x as f64, y as f64, z as f64]);
+            }
+        }
+    }
+    sets.push(g.iter().rev().copied().collect());
+    // Random points and the cube's corners, each corner copied late and early.
+    let mut c: Vec<[f64; 3]> = (0..2000)
+        .map(|_| [lcg(&mut s), lcg(&mut s), lcg(&mut s)].map(|x| (x * 64.0).floor() / 64.0))
+        .collect();
+    for k in 0..8 {
+        let v = [k & 1, (k >> 1) & 1, (k >> 2) & 1].map(|b| b as f64);
+        c.push(v);
+        c.insert(3 * k + 1, v);
+    }
+    sets.push(c);
+    // Flat (a tilted plane) and collinear.
+    sets.push(
+        (0..1500)
+            .map(|_| {
+                let (a, b) = ((lcg(&mut s) * 64.0).floor(), (lcg(&mut s) * 64.0).floor());
+                [a, b, a - 2.0 * b]
+            })
+            .collect(),
+    );
+    sets.push(
+        (0..1500)
+            .map(|k| [k as f64, 2.0 * k as f64, -(k as f64)])
+            .collect(),
+    );
+    // A thin slab and tiny and huge scales.
+    for scale in [1.0, 1e-20, 1e20] {
+        sets.push(
+            (0..2000)
+                .map(|_| {
+                    let v = [lcg(&mut s), lcg(&mut s), 1.0 + 1e-6 * lcg(&mut s)];
+                    v.map(|x| (x * scale) as f32 as f64)
+                })
+                .collect(),
+        );
+    }
+    sets
+}
+
 /// Deterministic pseudo-random numbers for the hand-made sets.
 fn lcg(seed: &mut u64) -> f64 {
     *seed = seed
@@ -768,7 +868,7 @@ macro_rules! hull_tests {
     ($name:ident, $t:ident, $real:ty) => {
         mod $name {
             use super::*;
-            use isect::$t::bound::hull::{quickhull, Hull};
+            use isect::$t::bound::hull::{quickhull, quickhull_unfiltered, Hull};
             use isect::$t::bound::measure::Measure;
             use isect::$t::Vec3;
             use isect::BoundError;
@@ -862,6 +962,48 @@ macro_rules! hull_tests {
                 #[test]
                 fn medium_sets_are_exact_hulls(p in medium_set()) {
                     hull_checked(&p);
+                }
+            }
+
+            /// The prefilter changes nothing: the same hull, bit for bit, as plain Quickhull
+            /// (and a fully checked one).
+            fn same_as_unfiltered(p: &[[f64; 3]]) -> Hull {
+                let pts = conv(p);
+                let a = quickhull(&pts).unwrap();
+                let b = quickhull_unfiltered(&pts).unwrap();
+                assert_eq!(a, b);
+                a
+            }
+
+            proptest! {
+                #![proptest_config(ProptestConfig::with_cases(12))]
+
+                #[test]
+                fn prefilter_is_invisible(p in large_set()) {
+                    let (e, h) = hull_checked(&p);
+                    prop_assert_eq!(same_as_unfiltered(&p), h);
+                    let _ = e;
+                }
+            }
+
+            #[test]
+            fn prefilter_special_sets() {
+                for set in prefilter_sets() {
+                    let h = same_as_unfiltered(&set);
+                    check_hull(&exact(&conv(&set)), &view(&h), 20_000_000);
+                }
+                // Powers of two: the same answer at every scale.
+                let mut s = 23u64;
+                let p: Vec<[f64; 3]> = (0..3000)
+                    .map(|_| [lcg(&mut s), lcg(&mut s), lcg(&mut s)].map(|x| (2.0 * x - 1.0) as f32 as f64))
+                    .collect();
+                let unit = same_as_unfiltered(&p);
+                for k in [-100, -60, 60, 100] {
+                    let f = 2f64.powi(k);
+                    let q: Vec<[f64; 3]> = p.iter().map(|v| v.map(|x| x * f)).collect();
+                    let h = same_as_unfiltered(&q);
+                    assert_eq!(h.input_index, unit.input_index);
+                    assert_eq!(h.faces, unit.faces);
                 }
             }
 
@@ -1117,6 +1259,7 @@ macro_rules! hull_tests {
                     let name = *name;
                     let pts = conv(p);
                     let h = quickhull(&pts).unwrap();
+                    assert_eq!(h, quickhull_unfiltered(&pts).unwrap(), "{name}");
                     let e = exact(&pts);
                     check_hull(&e, &view(&h), 8_000_000);
                     let flat = name == "alligator.obj" || name == "woody.obj";

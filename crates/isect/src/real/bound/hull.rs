@@ -75,6 +75,24 @@ pub struct Hull {
 ///
 /// Cost: expected `O(n log h)` orientation tests for `n` points and `h` hull vertices.
 pub fn quickhull(points: &[Vec3]) -> Result<Hull, BoundError> {
+    build(points, true)
+}
+
+/// [`quickhull`] without its interior-point prefilter: the same answer (bit for bit: the
+/// output is canonical), computed by plain Quickhull from a tetrahedron over all points.
+/// Slower on large inputs; kept so the prefilter can be checked against it (RTR4 §22.3.3).
+///
+/// **Exact decision**, with the same guarantees, errors and plane bounds as [`quickhull`].
+pub fn quickhull_unfiltered(points: &[Vec3]) -> Result<Hull, BoundError> {
+    build(points, false)
+}
+
+/// Inputs below this size skip the prefilter (its set-up costs more than it saves).
+const PREFILTER_MIN: usize = 1024;
+/// About this many points form the prefilter's sample.
+const SAMPLE: usize = 512;
+
+fn build(points: &[Vec3], prefilter: bool) -> Result<Hull, BoundError> {
     if points.is_empty() {
         return Err(BoundError::Empty);
     }
@@ -83,10 +101,68 @@ pub fn quickhull(points: &[Vec3]) -> Result<Hull, BoundError> {
     }
     let ctx = Ctx::new(points)?;
     let n = ctx.p.len();
+    if prefilter && ctx.robust && n >= PREFILTER_MIN {
+        // A strided sample; when it spans a solid, its exact hull P (a polytope of input
+        // points) seeds Quickhull, and the other points are located against P.
+        let stride = n / SAMPLE;
+        if let Start::Solid(t) = start(&ctx, (0..n).step_by(stride)) {
+            let mut qh = Quickhull::new(&ctx);
+            qh.init(t, (0..n).step_by(stride))?;
+            qh.run()?;
+            qh.distribute(stride)?;
+            qh.run()?;
+            return solid_hull(&ctx, points, qh);
+        }
+    }
+    match start(&ctx, 0..n) {
+        Start::Point(i0) => Ok(Hull {
+            dim: 0,
+            vertices: vec![points[i0]],
+            input_index: vec![i0 as u32],
+            faces: Vec::new(),
+            planes: Vec::new(),
+        }),
+        Start::Line(i0, i1) => Ok(Hull {
+            dim: 1,
+            vertices: vec![points[i0], points[i1]],
+            input_index: vec![i0 as u32, i1 as u32],
+            faces: Vec::new(),
+            planes: Vec::new(),
+        }),
+        Start::Flat(t) => flat_hull(&ctx, points, t),
+        Start::Solid(t) => {
+            let mut qh = Quickhull::new(&ctx);
+            qh.init(t, 0..n)?;
+            qh.run()?;
+            solid_hull(&ctx, points, qh)
+        }
+    }
+}
 
+/// How the points indexed by a set start a hull.
+enum Start {
+    /// All equal to this one (the smallest index).
+    Point(usize),
+    /// Collinear: the lexicographic extremes.
+    Line(usize, usize),
+    /// Coplanar: a non-collinear triple.
+    Flat([usize; 3]),
+    /// A non-coplanar quadruple.
+    Solid([usize; 4]),
+}
+
+/// The starting simplex of the points `idx` (increasing indices): lexicographic extremes, the
+/// point farthest from their line and the one farthest from that plane (float distances,
+/// ties to the smallest index), each checked exactly, with an exact search when the float
+/// choice is degenerate.
+fn start<I: Iterator<Item = usize> + Clone>(ctx: &Ctx, idx: I) -> Start {
+    let mut it = idx.clone();
+    let Some(first) = it.next() else {
+        return Start::Point(0);
+    };
     // Lexicographic extremes (ties: the smallest index).
-    let (mut i0, mut i1) = (0usize, 0usize);
-    for i in 1..n {
+    let (mut i0, mut i1) = (first, first);
+    for i in it {
         if lex_less(&ctx.p[i], &ctx.p[i0]) {
             i0 = i;
         }
@@ -95,21 +171,15 @@ pub fn quickhull(points: &[Vec3]) -> Result<Hull, BoundError> {
         }
     }
     if ctx.p[i0] == ctx.p[i1] {
-        return Ok(Hull {
-            dim: 0,
-            vertices: vec![points[i0]],
-            input_index: vec![i0 as u32],
-            faces: Vec::new(),
-            planes: Vec::new(),
-        });
+        return Start::Point(i0);
     }
 
     // The point farthest from the line i0 i1 (by float distance), checked exactly.
     let d01 = sub(ctx.p[i1], ctx.p[i0]);
     let mut i2 = usize::MAX;
     let mut best = -1.0;
-    for (i, q) in ctx.p.iter().enumerate() {
-        let c = cross(sub(*q, ctx.p[i0]), d01);
+    for i in idx.clone() {
+        let c = cross(sub(ctx.p[i], ctx.p[i0]), d01);
         let m = dot(c, c);
         if m > best {
             best = m;
@@ -117,17 +187,9 @@ pub fn quickhull(points: &[Vec3]) -> Result<Hull, BoundError> {
         }
     }
     if i2 == usize::MAX || ctx.collinear(i0, i1, i2) {
-        i2 = match (0..n).find(|&i| !ctx.collinear(i0, i1, i)) {
+        i2 = match idx.clone().find(|&i| !ctx.collinear(i0, i1, i)) {
             Some(i) => i,
-            None => {
-                return Ok(Hull {
-                    dim: 1,
-                    vertices: vec![points[i0], points[i1]],
-                    input_index: vec![i0 as u32, i1 as u32],
-                    faces: Vec::new(),
-                    planes: Vec::new(),
-                })
-            }
+            None => return Start::Line(i0, i1),
         };
     }
 
@@ -136,20 +198,20 @@ pub fn quickhull(points: &[Vec3]) -> Result<Hull, BoundError> {
     let bv = [i0 as u32, i1 as u32, i2 as u32];
     let mut i3 = usize::MAX;
     let mut best = -1.0;
-    for (i, q) in ctx.p.iter().enumerate() {
-        let s = base.eval(q).abs();
+    for i in idx.clone() {
+        let s = base.eval(&ctx.p[i]).abs();
         if s > best {
             best = s;
             i3 = i;
         }
     }
     if i3 == usize::MAX || ctx.side(&base, &bv, i3 as u32).0 == 0 {
-        i3 = match (0..n).find(|&i| ctx.side(&base, &bv, i as u32).0 != 0) {
+        i3 = match idx.clone().find(|&i| ctx.side(&base, &bv, i as u32).0 != 0) {
             Some(i) => i,
-            None => return flat_hull(&ctx, points, [i0, i1, i2]),
+            None => return Start::Flat([i0, i1, i2]),
         };
     }
-    solid_hull(&ctx, points, [i0, i1, i2, i3])
+    Start::Solid([i0, i1, i2, i3])
 }
 
 impl Hull {
@@ -359,6 +421,8 @@ const U: f64 = f64::EPSILON * 0.5;
 const U_REAL: f64 = Real::EPSILON as f64 * 0.5;
 /// "No index".
 const NONE: u32 = u32::MAX;
+/// Longest walk of the prefilter before it tries every face.
+const WALK: usize = 48;
 
 /// `2^k` for `k` in `[-1022, 1023]`.
 fn pow2(k: i32) -> f64 {
@@ -445,6 +509,9 @@ struct Ctx {
     mag: [f64; 3],
     /// Diagonal of the scaled points' bounding box, rounded up.
     diam: f64,
+    /// Corners of the scaled points' bounding box.
+    lo: [f64; 3],
+    hi: [f64; 3],
     /// Multiplies scaled lengths back to input units (an exact power of two).
     unscale: f64,
 }
@@ -508,6 +575,8 @@ impl Ctx {
             ext,
             mag,
             diam,
+            lo,
+            hi,
             unscale: 1.0 / scale,
         })
     }
@@ -515,7 +584,11 @@ impl Ctx {
     /// Exact sign of `(d − a) · ((b − a) × (c − a))`: `1` when `d` is strictly outside (above)
     /// the counter-clockwise triangle `a b c`, `-1` inside, `0` coplanar.
     fn orient(&self, a: usize, b: usize, c: usize, d: usize) -> i8 {
-        let (a, b, c, d) = (self.p[a], self.p[b], self.p[c], self.p[d]);
+        self.orient_xyz(self.p[a], self.p[b], self.p[c], self.p[d])
+    }
+
+    /// [`Ctx::orient`] on coordinates (any finite points in the scaled range).
+    fn orient_xyz(&self, a: [f64; 3], b: [f64; 3], c: [f64; 3], d: [f64; 3]) -> i8 {
         if let Some(s) = orient_int(a, b, c, d) {
             s
         } else if self.robust {
@@ -559,9 +632,15 @@ impl Ctx {
     /// The filter record of the triangle `a b c`.
     #[inline]
     fn plane_of(&self, a: u32, b: u32, c: u32) -> FacePlane {
-        let pa = self.p[a as usize];
-        let e1 = sub(self.p[b as usize], pa);
-        let e2 = sub(self.p[c as usize], pa);
+        self.plane_from(self.p[a as usize], self.p[b as usize], self.p[c as usize])
+    }
+
+    /// The filter record of the triangle `pa pb pc`: valid (its bound covers the rounding)
+    /// for any three points and query inside the scaled points' bounding box.
+    #[inline]
+    fn plane_from(&self, pa: [f64; 3], pb: [f64; 3], pc: [f64; 3]) -> FacePlane {
+        let e1 = sub(pb, pa);
+        let e2 = sub(pc, pa);
         let n = cross(e1, e2);
         let off = dot(n, pa);
         let bound = if self.robust {
@@ -692,6 +771,12 @@ struct FacePlane {
 }
 
 impl FacePlane {
+    const ZERO: FacePlane = FacePlane {
+        n: [0.0; 3],
+        off: 0.0,
+        bound: f64::INFINITY,
+    };
+
     #[inline(always)]
     fn eval(&self, q: &[f64; 3]) -> f64 {
         q[0] * self.n[0] + q[1] * self.n[1] + q[2] * self.n[2] - self.off
@@ -925,8 +1010,9 @@ impl<'c> Quickhull<'c> {
         }
     }
 
-    /// Starts from the tetrahedron `t` (not coplanar).
-    fn init(&mut self, t: [usize; 4]) -> Result<(), BoundError> {
+    /// Starts from the tetrahedron `t` (not coplanar) with the conflict lists of the points
+    /// `pts` (the tetrahedron's own corners among them are skipped).
+    fn init(&mut self, t: [usize; 4], pts: impl Iterator<Item = usize>) -> Result<(), BoundError> {
         let [a, b, c, d] = t.map(|x| x as u32);
         // Make `d` lie inside (below) the face `a b c`.
         let (b, c) = if self
@@ -944,14 +1030,134 @@ impl<'c> Quickhull<'c> {
             self.new_faces.push(f);
         }
         self.link_all();
-        let n = self.ctx.p.len() as u32;
-        for p in 0..n {
+        for p in pts {
+            let p = p as u32;
             if p == a || p == b || p == c || p == d {
                 continue;
             }
             self.assign(0, p);
         }
         self.todo.extend_from_slice(&[0, 1, 2, 3]);
+        Ok(())
+    }
+
+    /// The prefilter: hands every point whose index is not a multiple of `stride` (those are
+    /// the sample, already in the hull P built so far) to a conflict list of P, or drops it.
+    ///
+    /// Each point is located in the cone over a face `f` of P from a point `c` strictly inside
+    /// P, by a walk across the cones' side planes `(u, v, c)` from the last point's face
+    /// (mesh vertices come in spatial order). When the float filter certifies the point
+    /// strictly inside that cone and strictly below `f`, the point lies strictly inside the
+    /// tetrahedron `c f` and so in the interior of P, a polytope of other input points: it
+    /// is no hull vertex and is not a copy of one, and is dropped. When the point is (exactly)
+    /// above `f` it joins `f`'s conflict list. Otherwise (the filter cannot place it, or the
+    /// walk does not end) every face of P is tried exactly, as Quickhull's own assignment
+    /// would. Only signs certified by the filter or computed exactly decide, so the hull is
+    /// the exact one; a point on P's boundary that copies a vertex of P with a smaller index
+    /// gives that vertex its index.
+    fn distribute(&mut self, stride: usize) -> Result<(), BoundError> {
+        let ctx = self.ctx;
+        let alive: Vec<u32> = (0..self.faces.len() as u32)
+            .filter(|&f| self.faces[f as usize].alive)
+            .collect();
+        // c: the mean of P's vertices (face corners, with repeats), kept in the box.
+        let mut c = [0.0f64; 3];
+        for &f in &alive {
+            for v in self.faces[f as usize].v {
+                c = super::v3::add(c, ctx.p[v as usize]);
+            }
+        }
+        let w = 1.0 / (3 * alive.len().max(1)) as f64;
+        for k in 0..3 {
+            c[k] = (c[k] * w).clamp(ctx.lo[k], ctx.hi[k]);
+        }
+        let inside = alive.iter().all(|&f| {
+            let v = self.faces[f as usize].v.map(|x| ctx.p[x as usize]);
+            ctx.orient_xyz(v[0], v[1], v[2], c) < 0
+        });
+        let mut side = vec![[FacePlane::ZERO; 3]; if inside { self.faces.len() } else { 0 }];
+        for &f in alive.iter().filter(|_| inside) {
+            let v = self.faces[f as usize].v.map(|x| ctx.p[x as usize]);
+            side[f as usize] = [
+                ctx.plane_from(v[0], v[1], c),
+                ctx.plane_from(v[1], v[2], c),
+                ctx.plane_from(v[2], v[0], c),
+            ];
+        }
+        let mut cur = alive.first().copied().unwrap_or(0);
+        let n = ctx.p.len();
+        for p in 0..n {
+            if p % stride == 0 {
+                continue;
+            }
+            let q = &ctx.p[p];
+            // The walk: Some(face) when the point is certified inside the face's cone.
+            let mut found = None;
+            if inside {
+                let mut f = cur;
+                for _ in 0..WALK {
+                    let sp = &side[f as usize];
+                    let e = [sp[0].eval(q), sp[1].eval(q), sp[2].eval(q)];
+                    if e[0] < -sp[0].bound {
+                        f = self.faces[f as usize].nb[0];
+                    } else if e[1] < -sp[1].bound {
+                        f = self.faces[f as usize].nb[1];
+                    } else if e[2] < -sp[2].bound {
+                        f = self.faces[f as usize].nb[2];
+                    } else {
+                        if e[0] > sp[0].bound && e[1] > sp[1].bound && e[2] > sp[2].bound {
+                            found = Some(f);
+                        }
+                        break;
+                    }
+                }
+            }
+            if let Some(f) = found {
+                cur = f;
+                let (sgn, s) = ctx.side(
+                    &self.planes[f as usize],
+                    &self.faces[f as usize].v,
+                    p as u32,
+                );
+                if sgn > 0 {
+                    self.push_conflict(f, p as u32, s);
+                }
+                // Otherwise in the closed tetrahedron c f, strictly inside its cone: inside
+                // P and no corner of it; dropped.
+                continue;
+            }
+            // Exactly, against every face of P.
+            let mut placed = false;
+            for &f in &alive {
+                let (sgn, s) = ctx.side(
+                    &self.planes[f as usize],
+                    &self.faces[f as usize].v,
+                    p as u32,
+                );
+                if sgn > 0 {
+                    self.push_conflict(f, p as u32, s);
+                    placed = true;
+                    break;
+                }
+            }
+            if !placed {
+                // In P: a copy of one of its vertices with a smaller index renames it.
+                let v = alive
+                    .iter()
+                    .flat_map(|&f| self.faces[f as usize].v)
+                    .find(|&v| (p as u32) < v && ctx.p[v as usize] == *q);
+                if let Some(v) = v {
+                    for &f in &alive {
+                        for x in &mut self.faces[f as usize].v {
+                            if *x == v {
+                                *x = p as u32;
+                            }
+                        }
+                    }
+                }
+            }
+        }
+        self.todo.extend_from_slice(&alive);
         Ok(())
     }
 
@@ -1038,13 +1244,17 @@ impl<'c> Quickhull<'c> {
         }
         // Hand the visible faces' conflict points to the new faces; points outside none of
         // them are inside the new hull (or on it) and are dropped.
+        let eye_at = self.ctx.p[eye as usize];
+        let mut name = eye;
         for t in 0..self.visible.len() {
             let g = self.visible[t];
             let mut p = self.faces[g as usize].head;
             while p != NONE {
                 let nxt = self.next[p as usize];
-                if p != eye {
-                    self.assign(0, p);
+                if p != eye && !self.assign(0, p) && p < name && self.ctx.p[p as usize] == eye_at {
+                    // A copy of the eye with a smaller index, in another conflict list (the
+                    // prefilter's walk may part copies): the vertex takes the smaller index.
+                    name = p;
                 }
                 p = nxt;
             }
@@ -1055,6 +1265,7 @@ impl<'c> Quickhull<'c> {
         }
         for t in 0..self.new_faces.len() {
             let nf = self.new_faces[t];
+            self.faces[nf as usize].v[2] = name;
             if self.faces[nf as usize].head != NONE {
                 self.todo.push(nf);
             }
@@ -1141,10 +1352,12 @@ fn edge_pairs(faces: &[[u32; 3]], nv: usize) -> Option<Vec<EdgePair>> {
     Some(out)
 }
 
-fn solid_hull(ctx: &Ctx, points: &[Vec3], tet: [usize; 4]) -> Result<Hull, BoundError> {
-    let mut qh = Quickhull::new(ctx);
-    qh.init(tet)?;
-    qh.run()?;
+/// The output of a finished Quickhull, in canonical form: each flat facet (coplanar faces,
+/// decided exactly) triangulated as a fan from its smallest vertex index, each triangle
+/// rotated to start at its smallest index, the triangles in lexicographic order. So the
+/// answer depends only on the vertex set and its indices, not on the order of insertion
+/// (nor on the prefilter).
+fn solid_hull(ctx: &Ctx, points: &[Vec3], mut qh: Quickhull) -> Result<Hull, BoundError> {
     let n = ctx.p.len();
     let alive: Vec<u32> = (0..qh.faces.len() as u32)
         .filter(|&f| qh.faces[f as usize].alive)
@@ -1173,6 +1386,7 @@ fn solid_hull(ctx: &Ctx, points: &[Vec3], tet: [usize; 4]) -> Result<Hull, Bound
         slot[f as usize] = t as u32;
     }
     let mut uf = UnionFind::new(alive.len());
+    let mut flat = false;
     for (t, &f) in alive.iter().enumerate() {
         let face = qh.faces[f as usize];
         for k in 0..3 {
@@ -1188,28 +1402,88 @@ fn solid_hull(ctx: &Ctx, points: &[Vec3], tet: [usize; 4]) -> Result<Hull, Bound
             let opp = hf.v[(j + 2) % 3];
             if ctx.side(&qh.planes[f as usize], &face.v, opp).0 == 0 {
                 uf.union(t, slot[h as usize] as usize);
+                flat = true;
             }
         }
     }
-    // One padded plane per facet, from its best-shaped triangle.
+    // Triangles (input indices) with their facet's root.
+    let mut tris: Vec<([u32; 3], u32)> = Vec::with_capacity(alive.len());
+    if flat {
+        // Boundary of each facet with more than one face: its edges to other facets, chained
+        // (`succ` by start vertex), then a fan from its smallest vertex.
+        let mut size = vec![0u32; alive.len()];
+        for t in 0..alive.len() {
+            size[uf.find(t)] += 1;
+        }
+        let mut succ = vec![NONE; n];
+        let mut members: Vec<Vec<[u32; 2]>> = vec![Vec::new(); alive.len()];
+        for (t, &f) in alive.iter().enumerate() {
+            let r = uf.find(t);
+            let face = qh.faces[f as usize];
+            if size[r] == 1 {
+                tris.push((face.v, r as u32));
+                continue;
+            }
+            for k in 0..3 {
+                let h = face.nb[k];
+                if uf.find(slot[h as usize] as usize) != r {
+                    members[r].push([face.v[k], face.v[(k + 1) % 3]]);
+                }
+            }
+        }
+        for (r, m) in members.iter().enumerate() {
+            let Some(v0) = m.iter().map(|e| e[0]).min() else {
+                continue;
+            };
+            for e in m {
+                succ[e[0] as usize] = e[1];
+            }
+            let mut ring = Vec::with_capacity(m.len());
+            let mut v = v0;
+            // A convex polygon's boundary is one cycle; the bound only guards the loop.
+            while ring.len() <= m.len() {
+                ring.push(v);
+                v = succ[v as usize];
+                if v == v0 || v == NONE {
+                    break;
+                }
+            }
+            for w in ring[1..].windows(2) {
+                tris.push(([v0, w[0], w[1]], r as u32));
+            }
+        }
+    } else {
+        for (t, &f) in alive.iter().enumerate() {
+            tris.push((qh.faces[f as usize].v, t as u32));
+        }
+    }
+    // Canonical order: rotated to the smallest index, then sorted.
+    for (t, _) in &mut tris {
+        let m =
+            usize::from(t[1] < t[0] && t[1] < t[2]) + 2 * usize::from(t[2] < t[0] && t[2] < t[1]);
+        t.rotate_left(m);
+    }
+    tris.sort_unstable_by_key(|x| x.0);
+    // One padded plane per facet, from its best-shaped triangle (ties: the first).
     let mut best = vec![(f64::NEG_INFINITY, NONE); alive.len()];
-    for (t, &f) in alive.iter().enumerate() {
-        let r = uf.find(t);
-        let nn = qh.planes[f as usize].n;
+    for (k, (t, r)) in tris.iter().enumerate() {
+        let pa = ctx.p[t[0] as usize];
+        let nn = cross(sub(ctx.p[t[1] as usize], pa), sub(ctx.p[t[2] as usize], pa));
         let w = dot(nn, nn);
-        if w > best[r].0 || best[r].1 == NONE {
-            best[r] = (w, f);
+        let b = &mut best[*r as usize];
+        if w > b.0 || b.1 == NONE {
+            *b = (w, k as u32);
         }
     }
     let mut plane_of_root: Vec<Option<Plane>> = vec![None; alive.len()];
-    let mut faces = Vec::with_capacity(alive.len());
-    let mut planes = Vec::with_capacity(alive.len());
-    for (t, &f) in alive.iter().enumerate() {
-        let r = uf.find(t);
+    let mut faces = Vec::with_capacity(tris.len());
+    let mut planes = Vec::with_capacity(tris.len());
+    for (t, r) in &tris {
+        let r = *r as usize;
         let pl = match plane_of_root[r] {
             Some(p) => p,
             None => {
-                let v = qh.faces[best[r].1 as usize].v;
+                let v = tris[best[r].1 as usize].0;
                 let p = ctx
                     .padded_plane(v[0], v[1], v[2])
                     .ok_or(BoundError::Overflow {
@@ -1219,8 +1493,7 @@ fn solid_hull(ctx: &Ctx, points: &[Vec3], tet: [usize; 4]) -> Result<Hull, Bound
                 p
             }
         };
-        let v = qh.faces[f as usize].v;
-        faces.push(v.map(|x| map[x as usize]));
+        faces.push(t.map(|x| map[x as usize]));
         planes.push(pl);
     }
     Ok(Hull {
