@@ -109,7 +109,8 @@ fn build(points: &[Vec3], prefilter: bool) -> Result<Hull, BoundError> {
             let mut qh = Quickhull::new(&ctx);
             qh.init(t, (0..n).step_by(stride))?;
             qh.run()?;
-            qh.distribute(stride)?;
+            // All other points, located against the sample's hull.
+            qh.distribute(1, stride)?;
             qh.run()?;
             return solid_hull(&ctx, points, qh);
         }
@@ -422,7 +423,7 @@ const U_REAL: f64 = Real::EPSILON as f64 * 0.5;
 /// "No index".
 const NONE: u32 = u32::MAX;
 /// Longest walk of the prefilter before it tries every face.
-const WALK: usize = 48;
+const WALK: usize = 24;
 
 /// `2^k` for `k` in `[-1022, 1023]`.
 fn pow2(k: i32) -> f64 {
@@ -913,6 +914,8 @@ struct Quickhull<'c> {
     horizon: Vec<[u32; 4]>,
     new_faces: Vec<u32>,
     stamp: u32,
+    /// The prefilter's interior point, once chosen (`Some(None)`: none found).
+    centre: Option<Option<[f64; 3]>>,
 }
 
 impl<'c> Quickhull<'c> {
@@ -930,6 +933,7 @@ impl<'c> Quickhull<'c> {
             horizon: Vec::with_capacity(64),
             new_faces: Vec::with_capacity(64),
             stamp: 0,
+            centre: None,
         }
     }
 
@@ -1041,8 +1045,9 @@ impl<'c> Quickhull<'c> {
         Ok(())
     }
 
-    /// The prefilter: hands every point whose index is not a multiple of `stride` (those are
-    /// the sample, already in the hull P built so far) to a conflict list of P, or drops it.
+    /// The prefilter: hands every point whose index is a multiple of `stride` but not of
+    /// `done` (the multiples of `done` are in the hull P built so far) to a conflict list of
+    /// P, or drops it.
     ///
     /// Each point is located in the cone over a face `f` of P from a point `c` strictly inside
     /// P, by a walk across the cones' side planes `(u, v, c)` from the last point's face
@@ -1055,110 +1060,158 @@ impl<'c> Quickhull<'c> {
     /// would. Only signs certified by the filter or computed exactly decide, so the hull is
     /// the exact one; a point on P's boundary that copies a vertex of P with a smaller index
     /// gives that vertex its index.
-    fn distribute(&mut self, stride: usize) -> Result<(), BoundError> {
+    fn distribute(&mut self, stride: usize, done: usize) -> Result<(), BoundError> {
         let ctx = self.ctx;
         let alive: Vec<u32> = (0..self.faces.len() as u32)
             .filter(|&f| self.faces[f as usize].alive)
             .collect();
-        // c: the mean of P's vertices (face corners, with repeats), kept in the box.
-        let mut c = [0.0f64; 3];
-        for &f in &alive {
-            for v in self.faces[f as usize].v {
-                c = super::v3::add(c, ctx.p[v as usize]);
+        self.todo.clear();
+        if self.centre.is_none() {
+            // c: the mean of P's vertices (face corners, with repeats), kept in the box; it
+            // stays strictly inside as the hull grows.
+            let mut c = [0.0f64; 3];
+            for &f in &alive {
+                for v in self.faces[f as usize].v {
+                    c = super::v3::add(c, ctx.p[v as usize]);
+                }
+            }
+            let w = 1.0 / (3 * alive.len().max(1)) as f64;
+            for (k, x) in c.iter_mut().enumerate() {
+                *x = (*x * w).clamp(ctx.lo[k], ctx.hi[k]);
+            }
+            let inside = alive.iter().all(|&f| {
+                let v = self.faces[f as usize].v.map(|x| ctx.p[x as usize]);
+                ctx.orient_xyz(v[0], v[1], v[2], c) < 0
+            });
+            self.centre = Some(if inside { Some(c) } else { None });
+        }
+        let centre = self.centre.flatten();
+        let mut side = Vec::new();
+        if let Some(c) = centre {
+            side.resize(self.faces.len(), [FacePlane::ZERO; 3]);
+            for &f in &alive {
+                let v = self.faces[f as usize].v.map(|x| ctx.p[x as usize]);
+                side[f as usize] = [
+                    ctx.plane_from(v[0], v[1], c),
+                    ctx.plane_from(v[1], v[2], c),
+                    ctx.plane_from(v[2], v[0], c),
+                ];
             }
         }
-        let w = 1.0 / (3 * alive.len().max(1)) as f64;
-        for k in 0..3 {
-            c[k] = (c[k] * w).clamp(ctx.lo[k], ctx.hi[k]);
-        }
-        let inside = alive.iter().all(|&f| {
-            let v = self.faces[f as usize].v.map(|x| ctx.p[x as usize]);
-            ctx.orient_xyz(v[0], v[1], v[2], c) < 0
-        });
-        let mut side = vec![[FacePlane::ZERO; 3]; if inside { self.faces.len() } else { 0 }];
-        for &f in alive.iter().filter(|_| inside) {
-            let v = self.faces[f as usize].v.map(|x| ctx.p[x as usize]);
-            side[f as usize] = [
-                ctx.plane_from(v[0], v[1], c),
-                ctx.plane_from(v[1], v[2], c),
-                ctx.plane_from(v[2], v[0], c),
-            ];
-        }
+        // Walks are short for points in spatial order; the cap bounds them otherwise.
+        let cap = WALK;
         let mut cur = alive.first().copied().unwrap_or(0);
         let n = ctx.p.len();
-        for p in 0..n {
-            if p % stride == 0 {
+        let mut p = 0;
+        while p < n {
+            let this = p;
+            p += stride;
+            if this % done == 0 {
                 continue;
             }
-            let q = &ctx.p[p];
-            // The walk: Some(face) when the point is certified inside the face's cone.
-            let mut found = None;
-            if inside {
+            let q = &ctx.p[this];
+            // The walk: Ok(face) when the point is certified inside the face's cone,
+            // Err(face) where it stopped.
+            let mut at = Err(cur);
+            if centre.is_some() {
                 let mut f = cur;
-                for _ in 0..WALK {
+                for _ in 0..cap {
                     let sp = &side[f as usize];
                     let e = [sp[0].eval(q), sp[1].eval(q), sp[2].eval(q)];
-                    if e[0] < -sp[0].bound {
-                        f = self.faces[f as usize].nb[0];
-                    } else if e[1] < -sp[1].bound {
-                        f = self.faces[f as usize].nb[1];
-                    } else if e[2] < -sp[2].bound {
-                        f = self.faces[f as usize].nb[2];
+                    let m = [e[0] + sp[0].bound, e[1] + sp[1].bound, e[2] + sp[2].bound];
+                    // Cross the edge whose side plane the point is most certainly beyond.
+                    let k = if m[0] <= m[1] && m[0] <= m[2] {
+                        0
+                    } else if m[1] <= m[2] {
+                        1
                     } else {
-                        if e[0] > sp[0].bound && e[1] > sp[1].bound && e[2] > sp[2].bound {
-                            found = Some(f);
-                        }
-                        break;
+                        2
+                    };
+                    if m[k] < 0.0 {
+                        f = self.faces[f as usize].nb[k];
+                        continue;
                     }
-                }
-            }
-            if let Some(f) = found {
-                cur = f;
-                let (sgn, s) = ctx.side(
-                    &self.planes[f as usize],
-                    &self.faces[f as usize].v,
-                    p as u32,
-                );
-                if sgn > 0 {
-                    self.push_conflict(f, p as u32, s);
-                }
-                // Otherwise in the closed tetrahedron c f, strictly inside its cone: inside
-                // P and no corner of it; dropped.
-                continue;
-            }
-            // Exactly, against every face of P.
-            let mut placed = false;
-            for &f in &alive {
-                let (sgn, s) = ctx.side(
-                    &self.planes[f as usize],
-                    &self.faces[f as usize].v,
-                    p as u32,
-                );
-                if sgn > 0 {
-                    self.push_conflict(f, p as u32, s);
-                    placed = true;
+                    at = if e[0] > sp[0].bound && e[1] > sp[1].bound && e[2] > sp[2].bound {
+                        Ok(f)
+                    } else {
+                        Err(f)
+                    };
                     break;
                 }
             }
-            if !placed {
-                // In P: a copy of one of its vertices with a smaller index renames it.
-                let v = alive
-                    .iter()
-                    .flat_map(|&f| self.faces[f as usize].v)
-                    .find(|&v| (p as u32) < v && ctx.p[v as usize] == *q);
-                if let Some(v) = v {
-                    for &f in &alive {
-                        for x in &mut self.faces[f as usize].v {
-                            if *x == v {
-                                *x = p as u32;
-                            }
-                        }
+            let p = this as u32;
+            match at {
+                Ok(f) => {
+                    cur = f;
+                    let (sgn, s) = ctx.side(&self.planes[f as usize], &self.faces[f as usize].v, p);
+                    if sgn > 0 {
+                        self.push_conflict(f, p, s);
                     }
+                    // Otherwise in the closed tetrahedron c f, strictly inside its cone:
+                    // inside P and no corner of it; dropped.
+                }
+                Err(f) => {
+                    cur = f;
+                    self.place_exactly(&alive, p, f);
                 }
             }
         }
         self.todo.extend_from_slice(&alive);
         Ok(())
+    }
+
+    /// The prefilter's slow path for point `p`: into the conflict list of a face of P (those
+    /// of `alive`) it is strictly outside of, trying `near` first, else dropped (it is in P);
+    /// a copy of a vertex of P with a smaller index gives that vertex its index.
+    fn place_exactly(&mut self, alive: &[u32], p: u32, near: u32) {
+        let ctx = self.ctx;
+        let q = ctx.p[p as usize];
+        let fv = self.faces[near as usize].v;
+        let copy = fv.into_iter().find(|&v| ctx.p[v as usize] == q);
+        if copy.is_none() {
+            let (sgn, s) = ctx.side(&self.planes[near as usize], &fv, p);
+            if sgn > 0 {
+                self.push_conflict(near, p, s);
+                return;
+            }
+            // The float filter first (exact tests only where it cannot decide).
+            let mut unsure = false;
+            for &f in alive {
+                let pl = &self.planes[f as usize];
+                let s = pl.eval(&q);
+                if s > pl.bound {
+                    self.push_conflict(f, p, s);
+                    return;
+                }
+                unsure |= s >= -pl.bound;
+            }
+            if unsure {
+                for &f in alive {
+                    let pl = &self.planes[f as usize];
+                    let s = pl.eval(&q);
+                    if s >= -pl.bound && ctx.side(pl, &self.faces[f as usize].v, p).0 > 0 {
+                        self.push_conflict(f, p, s);
+                        return;
+                    }
+                }
+            }
+        }
+        // In P: a copy of one of its vertices with a smaller index renames it.
+        let v = copy.or_else(|| {
+            alive
+                .iter()
+                .flat_map(|&f| self.faces[f as usize].v)
+                .find(|&v| ctx.p[v as usize] == q)
+        });
+        if let Some(v) = v.filter(|&v| p < v) {
+            for &f in alive {
+                for x in &mut self.faces[f as usize].v {
+                    if *x == v {
+                        *x = p;
+                    }
+                }
+            }
+        }
     }
 
     fn run(&mut self) -> Result<(), BoundError> {
