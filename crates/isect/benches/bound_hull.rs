@@ -150,5 +150,13 @@ fn main() {
             "TABLE bound_hull quickhull_f64 {label:<11} {ms:>9.3} ms {:>8.1} ns/vertex",
             ms * 1e6 / n as f64
         );
+        // The same answer without the interior-point prefilter, for comparison.
+        let ms = time_ms(budget, || {
+            isect::f64::bound::hull::quickhull_unfiltered(black_box(&p64))
+        });
+        println!(
+            "TABLE bound_hull quickhull_unfiltered_f64 {label:<11} {ms:>9.3} ms {:>8.1} ns/vertex",
+            ms * 1e6 / n as f64
+        );
     }
 }
