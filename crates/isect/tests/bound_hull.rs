@@ -868,7 +868,7 @@ macro_rules! hull_tests {
     ($name:ident, $t:ident, $real:ty) => {
         mod $name {
             use super::*;
-            use isect::$t::bound::hull::{quickhull, quickhull_unfiltered, Hull};
+            use isect::$t::bound::hull::{quickhull, quickhull_prefiltered, quickhull_unfiltered, Hull};
             use isect::$t::bound::measure::Measure;
             use isect::$t::Vec3;
             use isect::BoundError;
@@ -969,9 +969,10 @@ macro_rules! hull_tests {
             /// (and a fully checked one).
             fn same_as_unfiltered(p: &[[f64; 3]]) -> Hull {
                 let pts = conv(p);
-                let a = quickhull(&pts).unwrap();
+                let a = quickhull_prefiltered(&pts).unwrap();
                 let b = quickhull_unfiltered(&pts).unwrap();
                 assert_eq!(a, b);
+                assert_eq!(a, quickhull(&pts).unwrap());
                 a
             }
 
@@ -1260,6 +1261,7 @@ macro_rules! hull_tests {
                     let pts = conv(p);
                     let h = quickhull(&pts).unwrap();
                     assert_eq!(h, quickhull_unfiltered(&pts).unwrap(), "{name}");
+                    assert_eq!(h, quickhull_prefiltered(&pts).unwrap(), "{name}");
                     let e = exact(&pts);
                     check_hull(&e, &view(&h), 8_000_000);
                     let flat = name == "alligator.obj" || name == "woody.obj";

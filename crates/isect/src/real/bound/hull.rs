@@ -75,7 +75,7 @@ pub struct Hull {
 ///
 /// Cost: expected `O(n log h)` orientation tests for `n` points and `h` hull vertices.
 pub fn quickhull(points: &[Vec3]) -> Result<Hull, BoundError> {
-    build(points, true)
+    build(points, PREFILTER_MIN)
 }
 
 /// [`quickhull`] without its interior-point prefilter: the same answer (bit for bit: the
@@ -84,15 +84,24 @@ pub fn quickhull(points: &[Vec3]) -> Result<Hull, BoundError> {
 ///
 /// **Exact decision**, with the same guarantees, errors and plane bounds as [`quickhull`].
 pub fn quickhull_unfiltered(points: &[Vec3]) -> Result<Hull, BoundError> {
-    build(points, false)
+    build(points, usize::MAX)
 }
 
-/// Inputs below this size skip the prefilter (its set-up costs more than it saves).
-const PREFILTER_MIN: usize = 1024;
+/// [`quickhull`] with its prefilter tried from 1024 points on, instead of only on large
+/// inputs: the same answer (bit for bit). For the tests, which check the prefilter on sets of
+/// a few thousand points; not part of the supported API.
+#[doc(hidden)]
+pub fn quickhull_prefiltered(points: &[Vec3]) -> Result<Hull, BoundError> {
+    build(points, 1024)
+}
+
+/// Inputs below this size skip the prefilter: measured on the shared meshes, it saves 10–28%
+/// from about 30,000 points on and costs up to 35% on meshes of a few thousand points.
+const PREFILTER_MIN: usize = 16384;
 /// About this many points form the prefilter's sample.
 const SAMPLE: usize = 512;
 
-fn build(points: &[Vec3], prefilter: bool) -> Result<Hull, BoundError> {
+fn build(points: &[Vec3], prefilter_min: usize) -> Result<Hull, BoundError> {
     if points.is_empty() {
         return Err(BoundError::Empty);
     }
@@ -101,7 +110,7 @@ fn build(points: &[Vec3], prefilter: bool) -> Result<Hull, BoundError> {
     }
     let ctx = Ctx::new(points)?;
     let n = ctx.p.len();
-    if prefilter && ctx.robust && n >= PREFILTER_MIN {
+    if ctx.robust && n >= prefilter_min {
         // A strided sample; when it spans a solid, its exact hull P (a polytope of input
         // points) seeds Quickhull, and the other points are located against P.
         let stride = n / SAMPLE;
@@ -109,10 +118,17 @@ fn build(points: &[Vec3], prefilter: bool) -> Result<Hull, BoundError> {
             let mut qh = Quickhull::new(&ctx);
             qh.init(t, (0..n).step_by(stride))?;
             qh.run()?;
-            // All other points, located against the sample's hull.
-            qh.distribute(1, stride)?;
-            qh.run()?;
-            return solid_hull(&ctx, points, qh);
+            // A sample whose points are mostly hull vertices (points on a sphere) says the
+            // prefilter would drop little and cost a walk per point: plain Quickhull then.
+            // A closed triangulated hull with V vertices has 2V - 4 faces.
+            let faces = qh.faces.iter().filter(|f| f.alive).count();
+            let sampled = n.div_ceil(stride);
+            if faces <= sampled {
+                // All other points, located against the sample's hull.
+                qh.distribute(1, stride)?;
+                qh.run()?;
+                return solid_hull(&ctx, points, qh);
+            }
         }
     }
     match start(&ctx, 0..n) {
