@@ -479,6 +479,62 @@ def test_errors_name_points(name, f):
     assert arrays and all(a.dtype == np.float64 for a in arrays)
 
 
+def _misaligned(p):
+    """A C-contiguous copy of ``p`` whose data starts one byte past an aligned address."""
+    buf = np.zeros(p.nbytes + 1, np.uint8)
+    q = buf[1:].view(p.dtype).reshape(p.shape)
+    q[...] = p
+    assert q.flags.c_contiguous and not q.flags.aligned
+    return q
+
+
+@pytest.mark.parametrize("dtype", [np.float32, np.float64])
+def test_every_layout_gives_the_contiguous_answer(dtype):
+    # C-contiguous aligned arrays are read in place; any other layout is converted first:
+    # the answer is the same, and the input is left as it was.
+    p = np.random.default_rng(7).normal(size=(300, 3)).astype(dtype)
+    before = p.copy()
+    ro = p.copy()
+    ro.flags.writeable = False
+    layouts = [np.asfortranarray(p), np.repeat(p, 2, axis=0)[::2], _misaligned(p), ro]
+    for name, f in CONSTRUCTIONS:
+        want = f(p)
+        for q in layouts:
+            got = f(q)
+            assert type(got) is type(want), name
+            for a, b in zip(fields(got), fields(want)):
+                if isinstance(b, np.ndarray):
+                    assert a.dtype == b.dtype and np.array_equal(a, b), name
+                    assert not np.shares_memory(a, p) and not np.shares_memory(a, q), name
+                else:
+                    assert a == b, name
+    assert np.array_equal(p, before)
+    with pytest.raises(ValueError, match="points: dtype"):
+        isect.bounding_sphere(p.astype(p.dtype.newbyteorder(">" if np.little_endian else "<")))
+
+
+def test_results_are_the_dataclasses():
+    p = np.random.default_rng(8).normal(size=(40, 3))
+    s = isect.bounding_sphere(p, "welzl")
+    assert type(s) is isect.Sphere and s.method == "welzl"
+    assert type(s.radius) is np.float64 and s.center.shape == (3,)
+    assert type(isect.bounding_sphere(p.astype(np.float32)).radius) is np.float32
+    # same fields as the dataclass's own constructor makes
+    assert s == s and repr(isect.Sphere(s.center, s.radius, s.method)) == repr(s)
+    o = isect.obb(p, "pca")
+    assert type(o) is isect.Obb and o.axes.shape == (3, 3) and o.method == "pca"
+    h = isect.convex_hull(p)
+    assert type(h.dim) is int and h.faces.dtype == np.uint32 and h.planes.shape == (len(h.faces), 4)
+    k = isect.kdop(p, 26)
+    assert k.k == 26 and k.min.shape == (13,) and k.min_index.dtype == np.uint32
+    # a mesh is bounded by its referenced vertices, every call alike
+    m = isect.Mesh(np.vstack([p, [[100.0, 0, 0]]]), [[0, 1, 2], [3, 4, 5], [6, 7, 39]])
+    used = p[[0, 1, 2, 3, 4, 5, 6, 7, 39]].astype(np.float32)
+    for _ in range(2):
+        assert np.array_equal(isect.aabb(m).max, used.max(axis=0))
+    assert m.referenced_vertices().flags.writeable
+
+
 def test_method_and_k_errors_list_the_valid_ones():
     p = np.eye(3)
     with pytest.raises(ValueError, match='method: unknown bounding-sphere method "exact".*"welzl"'):

@@ -55,20 +55,18 @@ _POINTS = (
 _ERRORS = (
     "Errors: a wrong shape or dtype, an empty point set, a NaN or infinite coordinate, or a\n"
     "mesh whose faces are not valid indices raise ``ValueError`` naming ``points`` (and the\n"
-    "row). The GIL is released while the construction runs (single-threaded)."
+    "row). From 4096 points on, the GIL is released while the construction runs\n"
+    "(single-threaded); smaller sets are bounded in a few microseconds holding it."
 )
 
 
-def _frozen(a: Any, dtype: Any = None) -> np.ndarray:
-    x = np.array(a, dtype=dtype, copy=True)
-    x.flags.writeable = False
-    return x
-
-
 def _as_points(points: Any) -> np.ndarray:
-    """The point array a construction bounds: a C-contiguous (N, 3) float32/float64 array."""
+    """The point array a construction bounds: a C-contiguous, aligned (N, 3) float32/float64
+    array. The native constructions read such an array in place and call this only for any
+    other argument (a mesh, a list, a strided or misaligned array, a wrong dtype, which raises
+    ``ValueError`` naming ``points``)."""
     if isinstance(points, Mesh):
-        return points.referenced_vertices()
+        return points._referenced()
     if not isinstance(points, np.ndarray) and hasattr(points, "vertices") and hasattr(points, "faces"):
         v = np.asarray(points.vertices)
         if v.dtype not in (np.float32, np.float64):
@@ -87,7 +85,9 @@ def _as_points(points: Any) -> np.ndarray:
             raise ValueError("points: the mesh has no faces, so no referenced vertex to bound")
         return referenced_vertices(v, f)
     a = _one(points, "points")
-    return np.ascontiguousarray(a)
+    if not (a.flags.c_contiguous and a.flags.aligned):
+        a = np.array(a, order="C", copy=True)
+    return a
 
 
 class BoundingVolume:
@@ -258,9 +258,7 @@ def _doc(summary: str, args: str, returns: str, exact: str, rust: str) -> str:
 
 
 def aabb(points: Any) -> Aabb:
-    p = _as_points(points)
-    lo, hi = _isect.bound_aabb(p)
-    return Aabb(_frozen(lo), _frozen(hi))
+    return _isect.bound_aabb(points)
 
 
 aabb.__doc__ = _doc(
@@ -273,12 +271,8 @@ aabb.__doc__ = _doc(
 
 
 def kdop(points: Any, k: int = 14) -> Kdop:
-    p = _as_points(points)
-    kk = int(k) if isinstance(k, (int, np.integer)) and not isinstance(k, bool) else -1
-    if kk not in KDOP_KS:
-        raise ValueError(f"k: a k-DOP has K = 6, 14, 18 or 26 planes, got {k!r}")
-    lo, hi, imin, imax = _isect.bound_kdop(p, kk)
-    return Kdop(kk, _frozen(lo), _frozen(hi), _frozen(imin), _frozen(imax))
+    kk = int(k) if isinstance(k, (int, np.integer)) and not isinstance(k, bool) and -1 < k < 64 else -1
+    return _isect.bound_kdop(points, kk, k)
 
 
 kdop.__doc__ = _doc(
@@ -296,11 +290,7 @@ kdop.__doc__ = _doc(
 
 
 def bounding_sphere(points: Any, method: str = "fast") -> Sphere:
-    p = _as_points(points)
-    if not isinstance(method, str):
-        raise ValueError(f"method: expected a method name (one of {', '.join(SPHERE_METHODS)}), got {method!r}")
-    c, r = _isect.bound_sphere(p, method)
-    return Sphere(_frozen(c), r[0], method)
+    return _isect.bound_sphere(points, method)
 
 
 bounding_sphere.__doc__ = _doc(
@@ -320,9 +310,7 @@ bounding_sphere.__doc__ = _doc(
 
 
 def convex_hull(points: Any) -> Hull:
-    p = _as_points(points)
-    dim, v, f, planes, idx = _isect.bound_hull(p)
-    return Hull(int(dim), _frozen(v), _frozen(f), _frozen(planes), _frozen(idx))
+    return _isect.bound_hull(points)
 
 
 convex_hull.__doc__ = _doc(
@@ -338,11 +326,7 @@ convex_hull.__doc__ = _doc(
 
 
 def obb(points: Any, method: str = "fast") -> Obb:
-    p = _as_points(points)
-    if not isinstance(method, str):
-        raise ValueError(f"method: expected a method name (one of {', '.join(OBB_METHODS)}), got {method!r}")
-    c, axes, half = _isect.bound_obb(p, method)
-    return Obb(_frozen(c), _frozen(axes), _frozen(half), method)
+    return _isect.bound_obb(points, method)
 
 
 obb.__doc__ = _doc(
@@ -442,3 +426,8 @@ hit_probability.__doc__ = (
     "Exactness\n---------\nRatios of rounded measures.\n\n"
     "Rust\n----\n``isect::f64::bound::measure::relative_hit_probability``"
 )
+
+
+# The native constructions build the result objects themselves (frozen, read-only arrays) and
+# call _as_points for any argument they cannot read in place.
+_isect.bound_register(Aabb, Kdop, Sphere, Hull, Obb, _as_points)

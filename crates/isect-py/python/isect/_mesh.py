@@ -60,7 +60,7 @@ class Mesh:
     bound only the referenced ones.
     """
 
-    __slots__ = ("_vertices", "_faces", "_unreferenced")
+    __slots__ = ("_vertices", "_faces", "_unreferenced", "_ref")
 
     def __init__(self, vertices: Any, faces: Any) -> None:
         v = np.asarray(vertices)
@@ -75,6 +75,7 @@ class Mesh:
         self._unreferenced = int(_isect.mesh_check(v, f))
         self._vertices = _frozen(v)
         self._faces = _frozen(f)
+        self._ref = None
 
     @classmethod
     def _trusted(cls, vertices: np.ndarray, faces: np.ndarray, unreferenced: int) -> "Mesh":
@@ -82,6 +83,7 @@ class Mesh:
         m._vertices = _frozen(vertices)
         m._faces = _frozen(faces)
         m._unreferenced = int(unreferenced)
+        m._ref = None
         return m
 
     @property
@@ -103,6 +105,13 @@ class Mesh:
         """The vertices some face uses, each once, in index order: the point set every
         bounding-volume function bounds when given this mesh."""
         return referenced_vertices(self._vertices, self._faces)
+
+    def _referenced(self) -> np.ndarray:
+        """:meth:`referenced_vertices`, computed once and kept read-only (a mesh never
+        changes): what the bounding-volume functions bound."""
+        if self._ref is None:
+            self._ref = _frozen(referenced_vertices(self._vertices, self._faces))
+        return self._ref
 
     def __len__(self) -> int:
         return len(self._faces)

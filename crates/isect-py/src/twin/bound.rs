@@ -1,10 +1,12 @@
 //! Bounding volumes of a point set (RTR4 §22.3) and their measures (§22.4), in this twin's
 //! precision.
 //!
-//! The Python layer (`python/isect/_bound.py`) hands over one C-contiguous `(N, 3)` array of
-//! points (a mesh's referenced vertices already picked out) and builds the frozen result
-//! objects from the arrays returned here. Every construction runs with the GIL released; the
-//! library's errors (`BoundError`) become a `ValueError` that names `points`.
+//! `src/bound.rs` hands over the borrowed `points` array (read in place; a mesh's referenced
+//! vertices already picked out by the Python layer), and the constructions here return the
+//! finished frozen result objects (`isect.Sphere`, …) with read-only arrays, so a call costs
+//! one pass of the library over the points plus a fixed ~1 µs. The library's errors
+//! (`BoundError`) become a `ValueError` that names `points`. Inputs of at least
+//! [`RELEASE_GIL_AT`] points are bounded with the GIL released.
 
 // `as f64` is a conversion in the f32 twin and a no-op in the f64 one.
 #![allow(clippy::unnecessary_cast)]
@@ -16,14 +18,21 @@ use super::m::bound::obb::{obb as obb_of, ObbMethod};
 use super::m::bound::sphere::{bounding_sphere as sphere_of, SphereMethod};
 use super::m::geom::{Aabb, Kdop, Obb, Plane, Sphere};
 use super::m::Vec3;
-use super::{arr, tuple, Obj, T};
+use super::{Obj, T};
 use crate::arrays::{input, value_error};
+use crate::bound::{frozen, Registry};
 use isect::BoundError;
-use numpy::{IntoPyArray, PyArrayMethods, PyUntypedArrayMethods};
+use numpy::{PyReadonlyArrayDyn, PyUntypedArrayMethods};
+use pyo3::intern;
 use pyo3::prelude::*;
 use pyo3::types::PyTuple;
 
 type Any<'py> = Bound<'py, PyAny>;
+
+/// Point sets at least this large are bounded with the GIL released (other Python threads
+/// run meanwhile); smaller ones keep it, since releasing and taking it back costs about as
+/// much as bounding a few hundred points.
+pub const RELEASE_GIL_AT: usize = 4096;
 
 /// The library's construction error as a `ValueError` naming the argument.
 fn bound_error(e: BoundError, points: &[Vec3]) -> PyErr {
@@ -39,77 +48,119 @@ fn bound_error(e: BoundError, points: &[Vec3]) -> PyErr {
     }
 }
 
-/// Runs a construction over `points` with the GIL released.
+/// `data` (rows of three values) as this twin's vectors, read in place when the vector type
+/// is three packed scalars (`DVec3`), else copied (`Vec3A` is 16 bytes).
+fn with_vectors<R>(data: &[T], f: impl FnOnce(&[Vec3]) -> R) -> R {
+    const PACKED: bool = std::mem::size_of::<Vec3>() == 3 * std::mem::size_of::<T>()
+        && std::mem::align_of::<Vec3>() <= std::mem::align_of::<T>();
+    let n = data.len() / 3;
+    if PACKED {
+        // SAFETY: when PACKED holds, `Vec3` is glam's `DVec3`, a `#[repr(C)]` struct of
+        // exactly the three scalars `x, y, z` (size 3·8, alignment 8): `n` such vectors are
+        // the first `3n` scalars of `data`, which is aligned for `T` and outlives the borrow.
+        let v = unsafe { std::slice::from_raw_parts(data.as_ptr().cast::<Vec3>(), n) };
+        f(v)
+    } else {
+        let v: Vec<Vec3> = data
+            .chunks_exact(3)
+            .map(|c| Vec3::new(c[0], c[1], c[2]))
+            .collect();
+        f(&v)
+    }
+}
+
+/// Runs a construction over the `(N, 3)` array `points`: checks the shape and that there is
+/// at least one point, then bounds them (with the GIL released for large inputs).
 fn build<R: Send>(
     py: Python<'_>,
-    points: &Any<'_>,
+    points: &PyReadonlyArrayDyn<'_, T>,
     f: impl FnOnce(&[Vec3]) -> Result<R, BoundError> + Send,
 ) -> PyResult<R> {
-    let x = input::<T>(points, "points")?;
-    let shape = x.shape().to_vec();
+    let shape = points.shape();
     if shape.len() != 2 || shape[1] != 3 {
         return Err(value_error(format!(
             "points: expected an (N, 3) array of points, got shape {shape:?}"
         )));
     }
-    let rows = x.rows(&[3])?;
-    if rows.n == 0 {
+    if shape[0] == 0 {
         return Err(value_error(
             "points: no points (N = 0); a bounding volume needs at least one".into(),
         ));
     }
-    let data = rows.data;
-    py.allow_threads(|| {
-        let pts: Vec<Vec3> = data
-            .chunks_exact(3)
-            .map(|c| Vec3::new(c[0], c[1], c[2]))
-            .collect();
-        f(&pts).map_err(|e| bound_error(e, &pts))
-    })
+    let data = points
+        .as_slice()
+        .map_err(|_| value_error("points: array must be C-contiguous".into()))?;
+    let run = || with_vectors(data, |p| f(p).map_err(|e| bound_error(e, p)));
+    if shape[0] >= RELEASE_GIL_AT {
+        py.allow_threads(run)
+    } else {
+        run()
+    }
 }
 
-fn v3(v: Vec3) -> Vec<T> {
-    v.to_array().to_vec()
+/// A read-only `(3,)` array.
+fn v3<'py>(py: Python<'py>, v: Vec3) -> Any<'py> {
+    frozen(py, &[3], &v.to_array())
 }
 
-/// A `(rows, 3)` array from vectors.
-fn mat<'py>(py: Python<'py>, rows: impl IntoIterator<Item = Vec3>) -> PyResult<Any<'py>> {
-    let flat: Vec<T> = rows.into_iter().flat_map(|v| v.to_array()).collect();
-    let n = flat.len() / 3;
-    Ok(flat.into_pyarray(py).reshape([n, 3])?.into_any())
+/// The radius as a NumPy scalar of the dtype.
+fn scalar<'py>(py: Python<'py>, reg: &Registry, x: T) -> PyResult<Any<'py>> {
+    let ty = if std::mem::size_of::<T>() == 4 {
+        &reg.f32
+    } else {
+        &reg.f64
+    };
+    ty.bind(py).call1((x as f64,))
 }
 
-/// A `(rows, W)` array of `u32`.
-fn idx<'py, const W: usize>(py: Python<'py>, rows: &[[u32; W]]) -> PyResult<Any<'py>> {
-    let flat: Vec<u32> = rows.iter().flatten().copied().collect();
-    Ok(flat.into_pyarray(py).reshape([rows.len(), W])?.into_any())
-}
-
-/// `points (N, 3)` → `(min (3,), max (3,))`.
-pub fn bound_aabb<'py>(py: Python<'py>, points: &Any<'py>) -> Obj<'py> {
+/// `points (N, 3)` → `isect.Aabb(min, max)`.
+pub fn bound_aabb<'py>(
+    py: Python<'py>,
+    reg: &Registry,
+    points: &PyReadonlyArrayDyn<'py, T>,
+) -> Obj<'py> {
     let b = build(py, points, aabb_of)?;
-    tuple(py, [arr(py, v3(b.min)), arr(py, v3(b.max))])
-}
-
-fn kdop_arrays<'py, const N: usize>(py: Python<'py>, k: KdopExtremes<N>) -> Obj<'py> {
-    tuple(
+    reg.make(
         py,
-        [
-            arr(py, k.kdop.min.to_vec()),
-            arr(py, k.kdop.max.to_vec()),
-            arr(py, k.min_index.to_vec()),
-            arr(py, k.max_index.to_vec()),
+        &reg.aabb,
+        &[
+            (intern!(py, "min"), v3(py, b.min)),
+            (intern!(py, "max"), v3(py, b.max)),
         ],
     )
 }
 
-/// `points (N, 3)`, `k` in 6/14/18/26 → `(min (K/2,), max (K/2,), min_index, max_index)`.
-pub fn bound_kdop<'py>(py: Python<'py>, points: &Any<'py>, k: usize) -> Obj<'py> {
+fn kdop_object<'py, const N: usize>(
+    py: Python<'py>,
+    reg: &Registry,
+    k: usize,
+    x: KdopExtremes<N>,
+) -> Obj<'py> {
+    reg.make(
+        py,
+        &reg.kdop,
+        &[
+            (intern!(py, "k"), k.into_pyobject(py)?.into_any()),
+            (intern!(py, "min"), frozen(py, &[N], &x.kdop.min)),
+            (intern!(py, "max"), frozen(py, &[N], &x.kdop.max)),
+            (intern!(py, "min_index"), frozen(py, &[N], &x.min_index)),
+            (intern!(py, "max_index"), frozen(py, &[N], &x.max_index)),
+        ],
+    )
+}
+
+/// `points (N, 3)`, `k` in 6/14/18/26 → `isect.Kdop(k, min, max, min_index, max_index)`.
+pub fn bound_kdop<'py>(
+    py: Python<'py>,
+    reg: &Registry,
+    points: &PyReadonlyArrayDyn<'py, T>,
+    k: usize,
+) -> Obj<'py> {
     match k {
-        6 => kdop_arrays(py, build(py, points, kdop_of::<3>)?),
-        14 => kdop_arrays(py, build(py, points, kdop_of::<7>)?),
-        18 => kdop_arrays(py, build(py, points, kdop_of::<9>)?),
-        26 => kdop_arrays(py, build(py, points, kdop_of::<13>)?),
+        6 => kdop_object(py, reg, k, build(py, points, kdop_of::<3>)?),
+        14 => kdop_object(py, reg, k, build(py, points, kdop_of::<7>)?),
+        18 => kdop_object(py, reg, k, build(py, points, kdop_of::<9>)?),
+        26 => kdop_object(py, reg, k, build(py, points, kdop_of::<13>)?),
         _ => Err(value_error(format!(
             "k: a k-DOP has K = 6, 14, 18 or 26 planes, got {k}"
         ))),
@@ -124,8 +175,13 @@ fn names<I: IntoIterator<Item = &'static str>>(all: I) -> String {
         .join(", ")
 }
 
-/// `points (N, 3)`, a method name → `(center (3,), radius (1,))`.
-pub fn bound_sphere<'py>(py: Python<'py>, points: &Any<'py>, method: &str) -> Obj<'py> {
+/// `points (N, 3)`, a method name → `isect.Sphere(center, radius, method)`.
+pub fn bound_sphere<'py>(
+    py: Python<'py>,
+    reg: &Registry,
+    points: &PyReadonlyArrayDyn<'py, T>,
+    method: &str,
+) -> Obj<'py> {
     let m = SphereMethod::from_name(method).ok_or_else(|| {
         value_error(format!(
             "method: unknown bounding-sphere method {method:?}; expected one of {}",
@@ -133,12 +189,28 @@ pub fn bound_sphere<'py>(py: Python<'py>, points: &Any<'py>, method: &str) -> Ob
         ))
     })?;
     let s = build(py, points, |p| sphere_of(p, m))?;
-    tuple(py, [arr(py, v3(s.center)), arr(py, vec![s.radius])])
+    reg.make(
+        py,
+        &reg.sphere,
+        &[
+            (intern!(py, "center"), v3(py, s.center)),
+            (intern!(py, "radius"), scalar(py, reg, s.radius)?),
+            (
+                intern!(py, "method"),
+                m.name().into_pyobject(py)?.into_any(),
+            ),
+        ],
+    )
 }
 
-/// `points (N, 3)`, a method name → `(center (3,), axes (3, 3), half (3,))`, `axes[k]` the
+/// `points (N, 3)`, a method name → `isect.Obb(center, axes, half, method)`, `axes[k]` the
 /// k-th axis.
-pub fn bound_obb<'py>(py: Python<'py>, points: &Any<'py>, method: &str) -> Obj<'py> {
+pub fn bound_obb<'py>(
+    py: Python<'py>,
+    reg: &Registry,
+    points: &PyReadonlyArrayDyn<'py, T>,
+    method: &str,
+) -> Obj<'py> {
     let m = ObbMethod::from_name(method).ok_or_else(|| {
         value_error(format!(
             "method: unknown OBB method {method:?}; expected one of {}",
@@ -146,31 +218,53 @@ pub fn bound_obb<'py>(py: Python<'py>, points: &Any<'py>, method: &str) -> Obj<'
         ))
     })?;
     let b = build(py, points, |p| obb_of(p, m))?;
-    tuple(
+    let axes: Vec<T> = b.axes.iter().flat_map(|a| a.to_array()).collect();
+    reg.make(
         py,
-        [arr(py, v3(b.center)), mat(py, b.axes)?, arr(py, v3(b.half))],
+        &reg.obb,
+        &[
+            (intern!(py, "center"), v3(py, b.center)),
+            (intern!(py, "axes"), frozen(py, &[3, 3], &axes)),
+            (intern!(py, "half"), v3(py, b.half)),
+            (
+                intern!(py, "method"),
+                m.name().into_pyobject(py)?.into_any(),
+            ),
+        ],
     )
 }
 
-/// `points (N, 3)` → `(dim, vertices (M, 3), faces (F, 3) u32, planes (P, 4), input_index
-/// (M,) u32)`, each plane as `(nx, ny, nz, d)`.
-pub fn bound_hull<'py>(py: Python<'py>, points: &Any<'py>) -> Obj<'py> {
+/// `points (N, 3)` → `isect.Hull(dim, vertices (M, 3), faces (F, 3) u32, planes (P, 4),
+/// input_index (M,) u32)`, each plane as `(nx, ny, nz, d)`.
+pub fn bound_hull<'py>(
+    py: Python<'py>,
+    reg: &Registry,
+    points: &PyReadonlyArrayDyn<'py, T>,
+) -> Obj<'py> {
     let h = build(py, points, quickhull)?;
     let planes: Vec<T> = h
         .planes
         .iter()
         .flat_map(|p| [p.normal.x, p.normal.y, p.normal.z, p.d])
         .collect();
-    let np = h.planes.len();
-    let dim = (h.dim as u32).into_pyobject(py)?.into_any();
-    tuple(
+    let verts: Vec<T> = h.vertices.iter().flat_map(|v| v.to_array()).collect();
+    let faces: Vec<u32> = h.faces.iter().flatten().copied().collect();
+    let (nv, nf, np) = (h.vertices.len(), h.faces.len(), h.planes.len());
+    reg.make(
         py,
-        [
-            dim,
-            mat(py, h.vertices.iter().copied())?,
-            idx(py, &h.faces)?,
-            planes.into_pyarray(py).reshape([np, 4])?.into_any(),
-            arr(py, h.input_index),
+        &reg.hull,
+        &[
+            (
+                intern!(py, "dim"),
+                (h.dim as u32).into_pyobject(py)?.into_any(),
+            ),
+            (intern!(py, "vertices"), frozen(py, &[nv, 3], &verts)),
+            (intern!(py, "faces"), frozen(py, &[nf, 3], &faces)),
+            (intern!(py, "planes"), frozen(py, &[np, 4], &planes)),
+            (
+                intern!(py, "input_index"),
+                frozen(py, &[h.input_index.len()], &h.input_index),
+            ),
         ],
     )
 }
