@@ -70,7 +70,10 @@ The GIL is released while the kernels run, in parallel over all cores (rayon); r
 depend on the thread count (``RAYON_NUM_THREADS``). The hot one-against-many and pairwise
 calls (``sphere_box_arvo``, ``aabb_aabb_overlap``, ``ray_box_slabs``,
 ``ray_triangle_moller_trumbore``) run the library's SIMD batch drivers, which give the same
-answers as the scalar functions.
+answers as the scalar functions. The bounding-volume constructions run on one thread and
+release the GIL from 4096 points on (a smaller set takes a few microseconds, about what
+releasing and retaking the GIL would cost); they read a C-contiguous float64 array in place
+(float32 points are copied once into the library's 16-byte vectors).
 """
 
 from __future__ import annotations
