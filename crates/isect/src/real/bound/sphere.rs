@@ -234,12 +234,28 @@ fn scan(points: &[Vec3]) -> Result<Scan, BoundError> {
     // `p · 0` is 0 for a finite point and NaN otherwise: one sum flags any bad point.
     let mut flag = Vec3::ZERO;
     for (ci, ch) in points.chunks(CHUNK).enumerate() {
-        let (mut cl, mut chi) = (lo, hi);
-        for &p in ch {
-            cl = cl.min(p);
-            chi = chi.max(p);
-            flag += p * 0.0;
+        // Two interleaved sets of accumulators (even and odd points), so that the latency
+        // of min, max and add is paid once per two points.
+        let (mut l0, mut h0, mut f0) = (lo, hi, Vec3::ZERO);
+        let (mut l1, mut h1, mut f1) = (lo, hi, Vec3::ZERO);
+        let mut pairs = ch.chunks_exact(2);
+        for pair in &mut pairs {
+            if let [a, b] = *pair {
+                l0 = l0.min(a);
+                h0 = h0.max(a);
+                f0 += a * 0.0;
+                l1 = l1.min(b);
+                h1 = h1.max(b);
+                f1 += b * 0.0;
+            }
         }
+        for &a in pairs.remainder() {
+            l0 = l0.min(a);
+            h0 = h0.max(a);
+            f0 += a * 0.0;
+        }
+        flag += f0 + f1;
+        let (cl, chi) = (l0.min(l1), h0.max(h1));
         if cl.cmplt(lo).any() || chi.cmpgt(hi).any() {
             for (j, &p) in ch.iter().enumerate() {
                 for k in 0..3 {
@@ -783,6 +799,18 @@ fn finish(points: &[Vec3], frame: &Frame, cw: Vec3, smax: Real) -> Result<Sphere
     })
 }
 
+/// The largest of a block's squared distances (non-negative and never NaN here), reduced as
+/// a tree so the comparisons of a block do not wait on each other.
+#[inline(always)]
+fn chunk_max(s: &[Real; CHUNK]) -> Real {
+    const { assert!(CHUNK == 8) };
+    let mx = |a: Real, b: Real| if b > a { b } else { a };
+    mx(
+        mx(mx(s[0], s[1]), mx(s[2], s[3])),
+        mx(mx(s[4], s[5]), mx(s[6], s[7])),
+    )
+}
+
 /// One pass in the input's coordinates around `c`, in the twin's precision: pushes the index
 /// of every point with computed squared distance above `thr`; returns the largest computed
 /// squared distance (see [`bound_from_max_d2_real`]) and the index of its point.
@@ -791,12 +819,22 @@ fn collect_direct(points: &[Vec3], c: Vec3, thr: Real, out: &mut Vec<usize>) -> 
     let mut far = 0usize;
     for (ci, ch) in points.chunks(CHUNK).enumerate() {
         let mut s: [Real; CHUNK] = [0.0; CHUNK];
-        for (sj, &p) in s.iter_mut().zip(ch) {
+        let dist2 = |p: Vec3| {
             let d = p - c;
             let q = d * d;
-            *sj = (q.x + q.y) + q.z;
+            (q.x + q.y) + q.z
+        };
+        if let Ok(full) = <&[Vec3; CHUNK]>::try_from(ch) {
+            // A full block: a fixed trip count, unrolled.
+            for (sj, &p) in s.iter_mut().zip(full) {
+                *sj = dist2(p);
+            }
+        } else {
+            for (sj, &p) in s.iter_mut().zip(ch) {
+                *sj = dist2(p);
+            }
         }
-        let m = s.iter().fold(0.0, |a: Real, &b| if b > a { b } else { a });
+        let m = chunk_max(&s);
         if m > thr || m > best {
             for (j, &sj) in s.iter().enumerate().take(ch.len()) {
                 if sj > thr {
