@@ -189,12 +189,9 @@ fn slabs_core(ray: &Ray, b: &Aabb) -> (bool, Real, Real) {
             let hi = hi + hi.abs() * SLAB_WIDENING;
             let tn = fmax(fmax(lo.z, lo.y), fmax(lo.x, ray.t_min));
             let tf = fmin(fmin(hi.z, hi.y), fmin(hi.x, ray.t_max));
-            // A NaN lane can only turn a hit into a miss, so the misses (half the calls at a
-            // 50% hit rate) skip the NaN check.
-            if !(tn <= tf) {
-                return (false, tn, tf);
-            }
-            return (lo.cmple(hi).all(), tn, tf);
+            // Both tests without a branch: a hit/miss branch here is mispredicted about half
+            // the time at a 50% hit rate on data the predictor has not learned.
+            return ((tn <= tf) & lo.cmple(hi).all(), tn, tf);
         }
         let ordered = lo.cmple(hi).all();
         let lm = fmax(fmax(lo.z, lo.y), lo.x);
@@ -208,8 +205,13 @@ fn slabs_core(ray: &Ray, b: &Aabb) -> (bool, Real, Real) {
     slabs_core_parallel(ray, b)
 }
 
-/// [`slabs_core`] for a ray with a parallel axis, axis by axis (out of line: rare).
-#[inline(never)]
+/// [`slabs_core`] for a ray with a parallel axis, axis by axis.
+///
+/// Rare, but inlined all the same: it makes no call, and a call here (even a cold one) would
+/// clobber every vector register of the usual calling convention, so a caller's loop keeping
+/// a float live across [`slabs`] (a running `t_max`, an accumulator) would have to keep it
+/// in memory on every iteration.
+#[inline(always)]
 fn slabs_core_parallel(ray: &Ray, b: &Aabb) -> (bool, Real, Real) {
     let p = ray.parallel;
     let (o, inv) = (ray.origin, ray.inv_dir);

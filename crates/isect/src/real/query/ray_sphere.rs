@@ -545,43 +545,83 @@ pub fn geometric(ray: &Ray, s: &Sphere) -> Option<RayHit> {
     // test is a single comparison).
     let e_dn = -<Real as Fp>::C_DELTA * q;
     // The lower magnitude gate of `gate` (false on NaN): below it the bounds do not hold.
-    if !(fmin(a, sum) >= <Real as Fp>::A_MIN) {
-        return geometric_bounded(ray, s);
-    }
+    let lower = fmin(a, sum) >= <Real as Fp>::A_MIN;
     // Δ < −E: the line misses the ball (of radius |r|), so every segment of it misses, for
     // any interval and any sign of the radius. Without the upper gate this is still certain:
     // with `q` finite every intermediate is finite except possibly `β²` (then `Δ` is `+∞`
     // or NaN and the test fails), since `|aγ| ≤ a·(f·f + r²)` rounds to at most `q`; with
     // `q = ∞` the bound is `−∞` and the test fails.
-    if delta < e_dn {
+    if lower & (delta < e_dn) {
         return None;
     }
-    let unbounded = (ray.t_min.to_bits() | (ray.t_max.to_bits() ^ Real::INFINITY.to_bits())) == 0;
-    if !(unbounded & (r >= 0.0)) {
-        return geometric_bounded(ray, s);
-    }
-    // The rest of `gate`, and Δ > E (certainly positive).
-    if !((-delta < e_dn) & (q <= <Real as Fp>::BIG)) {
-        return slow_hit(ray, s);
-    }
+    // One test for everything the fast path needs, so that every other input leaves through
+    // a single out-of-line call: the common ray `[0, ∞)` and a non-negative radius (by their
+    // bits: `t_min = +0`, `t_max = +∞`, the radius's sign bit clear; a NaN radius fails
+    // `lower`, `r = −0` takes the slow path), the rest of `gate` (`q ≤ BIG`), `Δ > E`
+    // (certainly positive) and `|γ| > E_γ` (the origin certainly inside or outside).
+    let sign = Real::NEG_INFINITY.to_bits() ^ Real::INFINITY.to_bits();
+    let common = (ray.t_min.to_bits()
+        | (ray.t_max.to_bits() ^ Real::INFINITY.to_bits())
+        | (r.to_bits() & sign))
+        == 0;
     let e_g = <Real as Fp>::C_GAMMA * sum;
-    if gamma > e_g {
-        // Outside, and Δ > E with γ > 0 certifies the sign of β (β² ≥ Δ > C_BETA·Q): behind
-        // (the book's `s < 0` rejection) or the entry ahead, the `Enter` arm of
-        // `geometric_bounded` (its `min` with `t_max = +∞` is the identity: `t0` is finite
-        // inside the gate).
-        if !(beta < 0.0) {
-            return None;
-        }
-        let t0 = (-beta - delta.sqrt()) / a;
-        Some(RayHit {
-            t: fmax(t0, ray.t_min),
-        })
-    } else if gamma < -e_g {
-        // The origin is inside (the book's `l² ≤ r²`).
-        Some(RayHit { t: ray.t_min })
+    let fast = lower & common & (-delta < e_dn) & (q <= <Real as Fp>::BIG) & (gamma.abs() > e_g);
+    if !fast {
+        return geometric_other(ray, s);
+    }
+    if gamma < 0.0 {
+        // The origin is inside (the book's `l² ≤ r²`): hit at `t_min`.
+        return Some(RayHit { t: ray.t_min });
+    }
+    // Outside, and Δ > E with γ > 0 certifies the sign of β (β² ≥ Δ > C_BETA·Q): behind
+    // (the book's `s < 0` rejection) or the entry ahead, the `Enter` arm of
+    // `geometric_bounded` (its `min` with `t_max = +∞` is the identity: `t0` is finite inside
+    // the gate).
+    if !(beta < 0.0) {
+        return None;
+    }
+    let t0 = (-beta - delta.sqrt()) / a;
+    Some(RayHit {
+        t: fmax(t0, ray.t_min),
+    })
+}
+
+/// [`geometric_bounded`] for the inputs [`geometric`]'s fast path does not take.
+#[inline(always)]
+fn geometric_other(ray: &Ray, s: &Sphere) -> Option<RayHit> {
+    let t = geometric_rest(ray, s);
+    if t.is_nan() {
+        None
     } else {
-        slow_hit(ray, s)
+        Some(RayHit { t })
+    }
+}
+
+/// [`geometric_bounded`]'s `t`, or NaN for no hit (no hit is ever reported at a NaN `t`).
+///
+/// Out of line and cold, and on x86-64 through the Windows x64 calling convention, which
+/// preserves `xmm6`–`xmm15` across the call: with the usual convention every vector register
+/// is clobbered by a call, so a caller's loop that keeps a float (a running `t_max`, an
+/// accumulator) live across the inlined [`geometric`] had to keep it in memory on every
+/// iteration because of this rarely taken call.
+#[cfg(target_arch = "x86_64")]
+#[cold]
+#[inline(never)]
+extern "win64" fn geometric_rest(ray: &Ray, s: &Sphere) -> Real {
+    match geometric_bounded(ray, s) {
+        Some(h) => h.t,
+        None => Real::NAN,
+    }
+}
+
+/// [`geometric_bounded`]'s `t`, or NaN for no hit (out of line and cold).
+#[cfg(not(target_arch = "x86_64"))]
+#[cold]
+#[inline(never)]
+fn geometric_rest(ray: &Ray, s: &Sphere) -> Real {
+    match geometric_bounded(ray, s) {
+        Some(h) => h.t,
+        None => Real::NAN,
     }
 }
 
@@ -593,7 +633,7 @@ fn slow_hit(ray: &Ray, s: &Sphere) -> Option<RayHit> {
 }
 
 /// [`geometric`] for any interval: the book's order with early exits ([`geometric_core`]).
-#[inline(never)]
+#[inline]
 fn geometric_bounded(ray: &Ray, s: &Sphere) -> Option<RayHit> {
     let (t_min, t_max) = (ray.t_min, ray.t_max);
     if !(s.radius >= 0.0) || !(t_min <= t_max) {
