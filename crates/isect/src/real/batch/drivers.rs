@@ -429,6 +429,32 @@ fn full<S: Simd>() -> u32 {
     }
 }
 
+/// How far ahead of the rows being tested the row drivers prefetch, in bytes of each array.
+const PREFETCH_AHEAD: usize = PREFETCH_AHEAD_BYTES / core::mem::size_of::<Real>();
+/// [`PREFETCH_AHEAD`] in bytes: a few microseconds of reading at memory bandwidth, enough
+/// to cover the memory latency with several arrays streaming at once.
+const PREFETCH_AHEAD_BYTES: usize = 2048;
+
+/// Asks for the cache lines of `src[elem .. elem + count]` (clipped to nothing past the end)
+/// to be brought into the caches. Only a hint: it never faults and changes no state the
+/// program can observe, so any `elem` is fine.
+#[inline(always)]
+fn prefetch(src: &[Real], elem: usize, count: usize) {
+    use core::arch::x86_64::{_mm_prefetch, _MM_HINT_T0};
+    let line = 64 / core::mem::size_of::<Real>();
+    let mut k = 0;
+    while k < count {
+        if elem + k < src.len() {
+            let p = src.as_ptr().wrapping_add(elem + k).cast::<i8>();
+            // SAFETY: `p` points into `src` (checked just above); a prefetch reads nothing
+            // architecturally and cannot fault. SSE (which `_mm_prefetch` needs) is part of
+            // every x86-64 target, the only one this module is compiled for.
+            unsafe { _mm_prefetch::<_MM_HINT_T0>(p) };
+        }
+        k += line;
+    }
+}
+
 /// Box/box pairs from rows; returns whether every box is valid. Lengths are checked by the
 /// caller (`3 · out.len()` for each row slice).
 #[inline(always)]
@@ -445,6 +471,10 @@ pub(super) fn aabb_aabb_pairs_rows<S: Simd<E = Real>>(
     let mut oc = out.chunks_exact_mut(w);
     let mut row = 0;
     for o in &mut oc {
+        let ahead = 3 * row + PREFETCH_AHEAD;
+        for src in [a_min, a_max, b_min, b_max] {
+            prefetch(src, ahead, 3 * w);
+        }
         let (amn, amx) = (s.load_rows3(a_min, row), s.load_rows3(a_max, row));
         let (bmn, bmx) = (s.load_rows3(b_min, row), s.load_rows3(b_max, row));
         let v = s.and(
@@ -483,6 +513,9 @@ pub(super) fn aabb_aabb_rows<S: Simd<E = Real>>(
     let mut oc = out.chunks_exact_mut(w);
     let mut row = 0;
     for o in &mut oc {
+        let ahead = 3 * row + PREFETCH_AHEAD;
+        prefetch(b_min, ahead, 3 * w);
+        prefetch(b_max, ahead, 3 * w);
         let (bmn, bmx) = (s.load_rows3(b_min, row), s.load_rows3(b_max, row));
         valid = s.and(valid, wide::box_valid_v(s, bmn, bmx));
         unpack(s.bits(wide::aabb_aabb_v(s, amn, amx, bmn, bmx)), o);
