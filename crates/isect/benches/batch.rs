@@ -9,6 +9,9 @@
 //! read, against `copy_from_slice` (memcpy) of the same input bytes in the same run; the
 //! row drivers (`*_rows`, flat `(N, 3)` corner arrays) beside the slice drivers they
 //! replace in the Python bindings.
+//!
+//! Part 3 (`-- rows`): the box/box row drivers on four `(N, 3)` arrays of 10M rows against a
+//! memcpy and a read-only sweep of the same bytes (see `part_rows`).
 #[path = "common/mod.rs"]
 mod common;
 
@@ -924,6 +927,119 @@ fn part2() {
     }
 }
 
+/// Times `pass` over `bytes` of input and returns GB/s (the bytes counted once).
+fn gbps(family: &str, what: &str, n: usize, bytes: f64, pass: impl FnMut()) -> f64 {
+    let ns = report(family, what, 0.5, n, pass);
+    bytes / (ns * n as f64)
+}
+
+/// Box/box pairs from four `(N, 3)` `f32` row arrays (NumPy's layout for the Python
+/// `aabb_aabb` on arrays), 10M pairs out of cache, single thread: the row drivers against a
+/// memcpy of the same 480 MB and a plain read of them, in the same process.
+///
+/// `BANDWIDTH` lines give the driver's rate of input read (GB/s, each byte once) and two
+/// ratios: against the memcpy's copy rate (bytes copied per second; the memcpy also writes
+/// as many bytes and reads the destination for ownership) and against a read-only sweep of
+/// the same arrays (the single-thread read ceiling). `rows_aabb` is `aabb_aabb_rows` (one box
+/// against the `b` rows, 240 MB).
+fn part_rows() {
+    use isect::f32::batch;
+    use w32::*;
+    let best = batch::best_backend().name();
+    let pairs = tiled(
+        &mut rng(6),
+        0.5,
+        |r| (gen_box_cube(r), gen_box_cube(r)),
+        |(a, b)| batch::scalar::aabb_aabb(a, b),
+    );
+    let rows = |max: bool, second: bool| -> Vec<f32> {
+        pairs
+            .iter()
+            .flat_map(|(a, b)| {
+                let bx = if second { b } else { a };
+                if max { bx.max } else { bx.min }.to_array()
+            })
+            .collect()
+    };
+    let src = [
+        rows(false, false),
+        rows(true, false),
+        rows(false, true),
+        rows(true, true),
+    ];
+    let qb = pairs[0].0;
+    drop(pairs);
+    let bytes4 = 4.0 * std::mem::size_of_val(&src[0][..]) as f64;
+    let fam = "batch_rows_bandwidth";
+    let copy = {
+        let mut dst: Vec<Vec<f32>> = src.iter().map(|v| vec![0.0; v.len()]).collect();
+        gbps(fam, "memcpy 4 x (10M, 3) f32", BIG, bytes4, || {
+            for (d, s) in dst.iter_mut().zip(&src) {
+                d.copy_from_slice(black_box(s));
+            }
+            black_box(&dst[3][BIG]);
+        })
+    };
+    let read = gbps(fam, "read-only sweep (xor)", BIG, bytes4, || {
+        let mut x = [0u32; 16];
+        for s in &src {
+            for c in black_box(s).chunks_exact(16) {
+                for (xi, v) in x.iter_mut().zip(c) {
+                    *xi ^= v.to_bits();
+                }
+            }
+        }
+        black_box(x);
+    });
+    let line = |what: &str, g: f64| {
+        println!(
+            "BANDWIDTH {what:<34} {g:>6.2} GB/s input read  memcpy {copy:>6.2} GB/s ({:>5.2} read+write)  ratio {:>5.2}  read-only sweep {read:>6.2} GB/s  ratio {:>5.2}",
+            2.0 * copy,
+            g / copy,
+            g / read
+        );
+    };
+    line("memcpy (bytes copied)", copy);
+    let mut out = vec![false; BIG];
+    let mut backends = vec![None];
+    backends.extend(batch::available_backends().into_iter().map(Some));
+    for be in backends {
+        let name = be.map_or(format!("best({best})"), |b| b.name().to_string());
+        let g = gbps(fam, &format!("pairs_rows 10M {name}"), BIG, bytes4, || {
+            let r = match be {
+                None => batch::aabb_aabb_pairs_rows(
+                    black_box(&src[0]),
+                    black_box(&src[1]),
+                    black_box(&src[2]),
+                    black_box(&src[3]),
+                    &mut out,
+                ),
+                Some(b) => batch::aabb_aabb_pairs_rows_with(
+                    b,
+                    black_box(&src[0]),
+                    black_box(&src[1]),
+                    black_box(&src[2]),
+                    black_box(&src[3]),
+                    &mut out,
+                ),
+            };
+            black_box((r.unwrap(), out[BIG / 3]));
+        });
+        line(&format!("aabb_aabb_pairs_rows {name}"), g);
+    }
+    let g = gbps(
+        fam,
+        &format!("rows 10M best({best})"),
+        BIG,
+        bytes4 / 2.0,
+        || {
+            let r = batch::aabb_aabb_rows(&qb, black_box(&src[2]), black_box(&src[3]), &mut out);
+            black_box((r.unwrap(), out[BIG / 3]));
+        },
+    );
+    line(&format!("aabb_aabb_rows best({best})"), g);
+}
+
 fn main() {
     // `cargo bench` passes `--bench`; anything else (e.g. `cargo test --benches`) runs nothing.
     if !std::env::args().any(|a| a == "--bench") {
@@ -934,14 +1050,17 @@ fn main() {
         isect::f32::batch::available_backends(),
         isect::f32::batch::best_backend()
     );
-    // `cargo bench --bench batch -- kernels` or `-- drivers` runs one part only.
+    // `cargo bench --bench batch -- kernels`, `-- drivers` or `-- rows` runs one part only.
     let only = |what: &str| std::env::args().any(|a| a == what);
-    let all = !only("kernels") && !only("drivers");
+    let all = !only("kernels") && !only("drivers") && !only("rows");
     if all || only("kernels") {
         part1();
         part1_f64();
     }
     if all || only("drivers") {
         part2();
+    }
+    if all || only("rows") {
+        part_rows();
     }
 }

@@ -7,6 +7,10 @@
 //! traversal); the `slope (incl. new)` row includes it. The consumer of each answer is
 //! branch-free, so the methods' own branches are what is timed. `f32` for every method, `f64`
 //! for the defaults.
+//!
+//! Each row repeats the same `common::N_CASES` (1,024) cases, which lets the branch predictor
+//! learn every outcome; the `16K` row runs the default slabs over `common::N_CASES_LARGE`
+//! cases (in L2 cache), too many to learn.
 #[path = "common/mod.rs"]
 mod common;
 
@@ -84,16 +88,19 @@ macro_rules! bench_twin {
                     cases.len(),
                     || {
                         let mut n = 0u32;
-                        let mut acc: Real = 0.0;
+                        let zero: Real = 0.0;
+                        let mut acc = zero.to_bits();
                         for (r, b) in cases.iter() {
                             let t: Option<Real> = f(black_box(r), black_box(b));
-                            // Branch-free consumer.
+                            // Branch-free consumer, by integer selects: a float
+                            // select compiles to a branch, mispredicted on unlearned
+                            // data whatever the method.
                             let (h, t) = match t {
-                                Some(t) => (1, t),
-                                None => (0, 0.0),
+                                Some(t) => (1, t.to_bits()),
+                                None => (0, zero.to_bits()),
                             };
                             n += h;
-                            acc += t;
+                            acc ^= t;
                         }
                         (n, acc)
                     },
@@ -107,6 +114,16 @@ macro_rules! bench_twin {
                 slabs_exact(&c.0, &c.1)
             });
             run!(boxes, "slabs (default)", rate, |r: &Ray, b: &Aabb| b
+                .ray_cast(r)
+                .map(|h| h.t));
+            let large = common::mix_by_rate(
+                &mut common::rng(0xb1c5 + (rate * 100.0) as u64),
+                common::N_CASES_LARGE,
+                rate,
+                gen_aabb,
+                |c| slabs_exact(&c.0, &c.1),
+            );
+            run!(large, "16K slabs (default)", rate, |r: &Ray, b: &Aabb| b
                 .ray_cast(r)
                 .map(|h| h.t));
             run!(boxes, "slabs_exact", rate, |r: &Ray, b: &Aabb| {

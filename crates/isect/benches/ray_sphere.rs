@@ -3,6 +3,11 @@
 //! Workload: spheres of radius 0.5–1.5 near the origin, rays from about 6 units away aimed at
 //! a jittered point near the sphere (unnormalized directions, interval `[0, ∞)`), mixed to the
 //! hit rate by the exact decision. `f32` for every method, `f64` for the default.
+//!
+//! Each row repeats the same `common::N_CASES` (1,024) cases, so the branch predictor learns
+//! every outcome; the `16K` rows run the default method and the naive baseline over
+//! `common::N_CASES_LARGE` cases (still in L2 cache), too many to learn, which is what a
+//! renderer's incoherent rays see.
 #[path = "common/mod.rs"]
 mod common;
 
@@ -61,27 +66,41 @@ macro_rules! bench_twin {
             let cases = common::mix_by_rate(&mut rng, common::N_CASES, rate, gen, |c| {
                 intersects_exact(&c.0, &c.1)
             });
+            let large = common::mix_by_rate(
+                &mut common::rng(0x5eee + (rate * 100.0) as u64),
+                common::N_CASES_LARGE,
+                rate,
+                gen,
+                |c| intersects_exact(&c.0, &c.1),
+            );
             // One monomorphized loop per method (closures inline; no function pointers).
             macro_rules! run {
                 ($name:expr, $f:expr) => {{
+                    run!(cases, "", $name, $f)
+                }};
+                ($cases:expr, $tag:expr, $name:expr, $f:expr) => {{
                     let f = $f;
+                    let cases = &$cases;
                     common::report(
                         "ray_sphere",
-                        &format!("{} {}", $name, $suffix),
+                        &format!("{}{} {}", $tag, $name, $suffix),
                         rate,
                         cases.len(),
                         || {
                             let mut n = 0u32;
-                            let mut acc: Real = 0.0;
-                            for (r, s) in &cases {
+                            let zero: Real = 0.0;
+                            let mut acc = zero.to_bits();
+                            for (r, s) in cases.iter() {
                                 let t: Option<Real> = f(black_box(r), black_box(s));
-                                // Branch-free consumer: the method's own branches are timed.
+                                // Branch-free consumer, by integer selects: a float
+                                // select compiles to a branch, mispredicted on unlearned
+                                // data whatever the method.
                                 let (h, t) = match t {
-                                    Some(t) => (1, t),
-                                    None => (0, 0.0),
+                                    Some(t) => (1, t.to_bits()),
+                                    None => (0, zero.to_bits()),
                                 };
                                 n += h;
-                                acc += t;
+                                acc ^= t;
                             }
                             (n, acc)
                         },
@@ -91,10 +110,17 @@ macro_rules! bench_twin {
             run!("ray_cast (default)", |r: &Ray, s: &Sphere| s
                 .ray_cast(r)
                 .map(|h| h.t));
+            run!(
+                large,
+                "16K ",
+                "ray_cast (default)",
+                |r: &Ray, s: &Sphere| s.ray_cast(r).map(|h| h.t)
+            );
             run!("algebraic", |r: &Ray, s: &Sphere| algebraic(r, s)
                 .map(|h| h.t));
             if $all {
                 run!("baseline: naive book code", naive);
+                run!(large, "16K ", "baseline: naive book code", naive);
                 run!("geometric", |r: &Ray, s: &Sphere| geometric(r, s)
                     .map(|h| h.t));
                 run!("algebraic_interval", |r: &Ray, s: &Sphere| {

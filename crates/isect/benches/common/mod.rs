@@ -13,6 +13,11 @@ pub const HIT_RATES: [f64; 3] = [0.1, 0.5, 0.9];
 /// Number of cases in a workload: small enough to stay in L1/L2 cache.
 pub const N_CASES: usize = 1024;
 
+/// Number of cases in the "unlearned" workloads: far more than a branch predictor can
+/// memorize (with `N_CASES` it learns every outcome of the repeated pass, which flatters
+/// branchy code), while the cases (under 100 bytes each) still fit in L2 cache.
+pub const N_CASES_LARGE: usize = 1 << 14;
+
 /// A deterministic RNG for workloads.
 pub fn rng(seed: u64) -> rand_pcg::Pcg64 {
     rand_pcg::Pcg64::seed_from_u64(seed)
