@@ -200,6 +200,17 @@ impl<'py, T: Float> Input<'py, T> {
                 self.name
             )));
         };
+        // `as_slice` alone would also take an F-contiguous or misaligned buffer (a view at an
+        // odd byte offset); a typed slice over either is wrong, so both are refused here (the
+        // Python layer copies such arrays first, with `np.require(..., "CA")`).
+        let aligned = (numpy::PyArrayMethods::data(&*self.arr) as usize)
+            .is_multiple_of(std::mem::align_of::<T>());
+        if !self.arr.is_c_contiguous() || !aligned {
+            return Err(PyValueError::new_err(format!(
+                "{}: array must be C-contiguous and aligned",
+                self.name
+            )));
+        }
         let data = self.arr.as_slice().map_err(|_| {
             PyValueError::new_err(format!("{}: array must be C-contiguous", self.name))
         })?;

@@ -387,6 +387,13 @@ pub fn mesh_check(
             faces.shape()
         )));
     }
+    let aligned = (vertices.data() as usize).is_multiple_of(std::mem::align_of::<f32>())
+        && (faces.data() as usize).is_multiple_of(std::mem::align_of::<u32>());
+    if !vertices.is_c_contiguous() || !faces.is_c_contiguous() || !aligned {
+        return Err(PyValueError::new_err(
+            "vertices, faces: arrays must be C-contiguous and aligned",
+        ));
+    }
     let v = vertices
         .as_slice()
         .map_err(|_| PyValueError::new_err("vertices: array must be C-contiguous"))?;

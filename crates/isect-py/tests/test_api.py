@@ -105,6 +105,42 @@ def test_batch_equals_loop(spec: Spec):
             eq(col, np.concatenate([r[k] for r in rows]))
 
 
+def misaligned(a: np.ndarray) -> np.ndarray:
+    """A C-contiguous copy of ``a`` at an odd byte offset (not aligned for its dtype)."""
+    buf = bytearray(a.nbytes + 1)
+    m = np.frombuffer(buf, dtype=a.dtype, count=a.size, offset=1).reshape(a.shape)
+    m[...] = a
+    assert not m.flags.aligned and m.flags.c_contiguous
+    return m
+
+
+@pytest.mark.parametrize("spec", SPECS, ids=IDS)
+def test_misaligned_arrays_give_the_same_answers(spec: Spec):
+    """Arrays at odd byte offsets (views into byte buffers) are read correctly, not as
+    misaligned typed slices."""
+    rng = np.random.default_rng(11)
+    for dtype in (np.float64, np.float32):
+        vals = {k: np.asarray(v, dtype) if np.asarray(v).dtype.kind == "f" else np.asarray(v) for k, v in spec.make(rng, N).items()}
+        want = spec.call(vals)
+        got = spec.call({k: misaligned(v) if v.ndim and v.size else v for k, v in vals.items()})
+        eq_all(got, want)
+
+
+def test_native_layer_refuses_misaligned_and_fortran_arrays():
+    """The native functions never read a misaligned or F-ordered buffer as a typed slice: they
+    refuse it (the Python wrappers copy such arrays first, as the test above checks)."""
+    rng = np.random.default_rng(3)
+    lo = rng.random((5, 3))
+    hi = lo + 1.0
+    from isect import _isect
+
+    ok = _isect.aabb_aabb_overlap(lo, hi, lo, hi)
+    assert np.asarray(ok[0] if isinstance(ok, tuple) else ok).all()
+    for bad in (misaligned(lo), np.asfortranarray(rng.random((5, 3)))):
+        with pytest.raises(ValueError, match="C-contiguous and aligned"):
+            _isect.aabb_aabb_overlap(bad, hi, lo, hi)
+
+
 @pytest.mark.parametrize("spec", SPECS, ids=IDS)
 def test_broadcasting(spec: Spec):
     """One row of a shape group against N of the others equals that row repeated."""

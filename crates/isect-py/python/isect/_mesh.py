@@ -36,7 +36,7 @@ def _faces(faces: Any, name: str = "faces") -> np.ndarray:
             raise ValueError(f"{name}: triangle {row} has a negative vertex index ({lo})")
         if hi > 0xFFFFFFFF:
             raise ValueError(f"{name}: vertex index {hi} does not fit in uint32")
-    return np.ascontiguousarray(f, dtype=np.uint32)
+    return np.require(f, dtype=np.uint32, requirements="CA")
 
 
 def referenced_vertices(vertices: np.ndarray, faces: np.ndarray) -> np.ndarray:

@@ -33,7 +33,9 @@ def prep(*named: tuple[str, Any]) -> list[np.ndarray]:
     arrays = [(_one(x, name), isinstance(x, np.ndarray)) for name, x in named]
     given = [a.dtype for a, is_np in arrays if is_np]
     dtype = np.float32 if given and all(d == np.float32 for d in given) else np.float64
-    return [np.ascontiguousarray(a, dtype=dtype) for a, _ in arrays]
+    # "A": aligned too. A C-contiguous view at an odd byte offset (np.frombuffer(..., offset=1))
+    # is copied here; the native layer reads these buffers as typed Rust slices.
+    return [np.require(a, dtype=dtype, requirements="CA") for a, _ in arrays]
 
 
 def call(native: Any, **named: Any) -> Any:

@@ -97,7 +97,7 @@ class ConvexPolyhedron(_Shape):
             e = np.asarray(edges)
             if e.dtype.kind not in "iu":
                 raise ValueError(f"edges: dtype {e.dtype} is not supported; pass integers")
-            edges = np.ascontiguousarray(e, dtype=np.int64)
+            edges = np.require(e, dtype=np.int64, requirements="CA")
         super().__init__(normals=normals, d=d, vertices=vertices, edges=edges)
 
 
