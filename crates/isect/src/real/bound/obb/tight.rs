@@ -31,10 +31,13 @@ pub fn tight_area(points: &[Vec3]) -> Result<Obb, BoundError> {
 ///   box's axes and Nelder–Mead over small rotations (in the box's own frame), alternated
 ///   until a round does not improve.
 ///
-/// Speed: the face normals are visited best-first by a lower bound (the best rectangle of a
+/// Speed: the face normals are visited best-first by a lower bound (the hull's exact extent
+/// along the normal, found by support ascents from the face, times the best rectangle of a
 /// subset of the hull's vertices, extreme along 16 or, for hulls of over 3000 vertices, 64
-/// spread directions, whose own small hull is built with exact orientation signs), and the
-/// search stops when the next bound cannot beat the best box so far; a projection of the
+/// spread directions, whose own small hull is built with exact orientation signs; that
+/// rectangle is only computed for normals a cheaper bound, the subset's projected area,
+/// cannot rule out), and the search stops when the next bound cannot beat the best box so
+/// far; a projection of the
 /// hull is a silhouette walk on its half-edge topology (plus two support ascents), measured
 /// first on every few of its vertices. Each walk is checked (every edge of the projected
 /// polygon must lie on a supporting line: its first vertex no lower than its neighbours along
@@ -199,12 +202,13 @@ fn tight_axes(hv: &[DVec3], hull: &Hull, crit: ObbCriterion) -> [DVec3; 3] {
         let n = normalize_or_zero((b - a).cross(c - a));
         if n != DVec3::ZERO {
             // Canonical sign, so that a normal and its opposite dedupe.
-            let n = if n.x < 0.0 || (n.x == 0.0 && (n.y < 0.0 || (n.y == 0.0 && n.z < 0.0))) {
-                -n
-            } else {
-                n
-            };
-            normals.push((n, f[0]));
+            let flip = n.x < 0.0 || (n.x == 0.0 && (n.y < 0.0 || (n.y == 0.0 && n.z < 0.0)));
+            // The face's vertex is extreme along its outward normal: tag which end it is on
+            // (high bit set: the low end along the canonical normal).
+            let (n, tag) = if flip { (-n, f[0] | FLIP) } else { (n, f[0]) };
+            if f[0] < FLIP {
+                normals.push((n, tag));
+            }
         }
     }
     let key = |&(n, _): &(DVec3, u32)| {
@@ -229,50 +233,90 @@ fn tight_axes(hv: &[DVec3], hull: &Hull, crit: ObbCriterion) -> [DVec3; 3] {
         Some(t) => Shape::Hull(t),
         None => Shape::Points(&small),
     };
-    // Two bounds: a cheap one for every normal (the subset's projected area, from its faces'
-    // area vectors, times its extent along the normal: a rectangle around a projection has at
-    // least its area, and sides summing to at least twice the root of it), and the subset's
-    // best rectangle only for the normals the cheap one cannot rule out.
+    // Two bounds, both with the hull's exact extent `h` along the normal (support ascents on
+    // the hull's edge graph, one starting at the face, which is the answer at its end): a
+    // cheap one for every normal (the subset's projected area `A`, from its faces' area
+    // vectors: a rectangle around the hull's projection has at least that area, and sides
+    // summing to at least `2√A`), and `h` times the subset's best rectangle only for the
+    // normals the cheap one cannot rule out. Any box about the normal has extent `h` along it
+    // and a rectangle containing the subset's projection, so both bound its score from below.
     let map = |j: usize| small_idx.get(j).copied().unwrap_or(0) as u32;
-    let mut lb: Vec<(Score, usize, [u32; 2])> = normals
-        .iter()
-        .enumerate()
-        .map(|(i, &(n, _))| match &small_topo {
-            Some(t) => (area_bound(t, n, crit), i, [u32::MAX; 2]),
-            None => {
-                let (l, hw, hu) = lower_bound(small_shape, &frame(n), crit, &mut sc);
-                (l, i, [map(hw), map(hu)])
-            }
-        })
-        .collect();
-    lb.sort_unstable_by(|a, b| a.0 .0.total_cmp(&b.0 .0).then(a.0 .1.total_cmp(&b.0 .1)));
     let mut bound = top.first().map(|t| t.0).unwrap_or(best.0);
-    for &(l, i, hints) in &lb {
-        if !less(l, bound) {
-            break;
+    // Stage 1, every normal: the exact extent `h` (with the vertices found, as starts for
+    // the exact evaluation's ascents) and the cheap bound.
+    let mut cheap: Vec<(Score, usize, [u32; 2], f64)> = Vec::with_capacity(normals.len());
+    for (i, &(n, tag)) in normals.iter().enumerate() {
+        let (ext, slo, shi) = extent(small_shape.pts(), n);
+        let face = (tag & !FLIP) as usize;
+        let (h, ends) = match &topo {
+            Some(t) => {
+                let (mut a, mut b) = if tag & FLIP != 0 {
+                    (map(shi) as usize, face)
+                } else {
+                    (face, map(slo) as usize)
+                };
+                let hi = t.support(n, &mut a);
+                let lo = -t.support(-n, &mut b);
+                ((hi - lo).max(0.0), [a as u32, b as u32])
+            }
+            None => (ext, [face as u32, map(slo)]),
+        };
+        let l = match &small_topo {
+            Some(t) => area_bound(t, h, n, crit),
+            None => (0.0, 0.0),
+        };
+        if less(l, bound) {
+            cheap.push((l, i, ends, h));
         }
-        let ax = frame(normals[i].0);
-        let hints = if hints[0] == u32::MAX {
-            let (l1, hw, hu) = lower_bound(small_shape, &ax, crit, &mut sc);
-            if !less(l1, bound) {
+    }
+    cheap.sort_unstable_by(|a, b| by_score(a.0, b.0));
+    // Stage 2, best first over both bounds: the next cheap bound, or the smallest subset
+    // bound computed so far; a normal whose subset bound comes first is evaluated exactly.
+    // Each bound is below the exact score, so once both fronts fail to beat the best box
+    // found, no remaining normal can.
+    let mut pending: std::collections::BinaryHeap<Pending> = std::collections::BinaryHeap::new();
+    let mut next = 0;
+    loop {
+        let c = cheap.get(next).map(|e| e.0);
+        let q = pending.peek().map(|e| e.0);
+        let take_pending = match (c, q) {
+            (_, Some(q)) if c.is_none_or(|c| less(q, c)) => true,
+            (Some(_), _) => false,
+            (None, None) => break,
+            (None, Some(_)) => true,
+        };
+        if take_pending {
+            let Some(Pending(l, i, hints)) = pending.pop() else {
+                break;
+            };
+            if !less(l, bound) {
+                break;
+            }
+            // Start the support ascents at the answers: the ends found in stage 1 along the
+            // normal, the subset's extreme along the frame's first in-plane axis.
+            sc.hint = hints[0] as usize;
+            sc.hint2 = hints[1] as usize;
+            sc.hint_u = hints[2] as usize;
+            let ax = frame(normals[i].0);
+            let Some((s, a)) = rotate_about_below(shape, &ax, 0, crit, &mut sc, bound) else {
+                continue;
+            };
+            push_top(&mut top, s, a);
+            if less(s, bound) {
+                bound = s;
+            }
+        } else {
+            let (l, i, ends, h) = cheap[next];
+            next += 1;
+            if !less(l, bound) {
+                // Sorted: every later cheap bound fails too.
+                next = cheap.len();
                 continue;
             }
-            [map(hw), map(hu)]
-        } else {
-            hints
-        };
-        // Start the support ascents near the answers: the face itself for the upper end
-        // along its normal (it is the answer), the subset's extremes for the lower end and
-        // along the frame's first in-plane axis.
-        sc.hint = normals[i].1 as usize;
-        sc.hint_u = hints[1] as usize;
-        sc.hint2 = hints[0] as usize;
-        let Some((s, a)) = rotate_about_below(shape, &ax, 0, crit, &mut sc, bound) else {
-            continue;
-        };
-        push_top(&mut top, s, a);
-        if less(s, bound) {
-            bound = s;
+            let (l1, _, hu) = lower_bound(small_shape, &frame(normals[i].0), h, crit, &mut sc);
+            if less(l1, bound) {
+                pending.push(Pending(l1, i, [ends[0], ends[1], map(hu)]));
+            }
         }
     }
     // Scores from silhouettes are exact up to rounding; re-score on the vertices. Each of the
@@ -285,18 +329,58 @@ fn tight_axes(hv: &[DVec3], hull: &Hull, crit: ObbCriterion) -> [DVec3; 3] {
     best.1
 }
 
-/// A cheap lower bound on the best box about the unit `n` for any superset of the polytope's
-/// vertices: its projected area `A` (a quarter of `Σ |n·N_f|` over the faces' doubled-area
-/// normals) and its extent `h` along `n` give `ab ≥ A` and `a + b ≥ 2√A`.
-fn area_bound(t: &Topo, n: DVec3, crit: ObbCriterion) -> Score {
+/// Total order on scores (`less` for non-NaN scores).
+fn by_score(a: Score, b: Score) -> std::cmp::Ordering {
+    a.0.total_cmp(&b.0).then(a.1.total_cmp(&b.1))
+}
+
+/// A face normal waiting for its exact evaluation: its subset bound, its index, and the
+/// starting vertices of the ascents. Ordered so that a max-heap pops the smallest bound.
+struct Pending(Score, usize, [u32; 3]);
+
+impl PartialEq for Pending {
+    fn eq(&self, o: &Self) -> bool {
+        self.cmp(o) == std::cmp::Ordering::Equal
+    }
+}
+impl Eq for Pending {}
+impl PartialOrd for Pending {
+    fn partial_cmp(&self, o: &Self) -> Option<std::cmp::Ordering> {
+        Some(self.cmp(o))
+    }
+}
+impl Ord for Pending {
+    fn cmp(&self, o: &Self) -> std::cmp::Ordering {
+        by_score(o.0, self.0).then(o.1.cmp(&self.1))
+    }
+}
+
+/// The high bit of a face-normal tag: the face is at the low end along the canonical normal.
+const FLIP: u32 = 1 << 31;
+
+/// The extent of `pts` along `n`, and the indices of the lowest and highest point.
+fn extent(pts: &[DVec3], n: DVec3) -> (f64, usize, usize) {
+    let (mut lo, mut hi, mut ilo, mut ihi) = (f64::INFINITY, f64::NEG_INFINITY, 0, 0);
+    for (i, p) in pts.iter().enumerate() {
+        let s = p.dot(n);
+        if s < lo {
+            lo = s;
+            ilo = i;
+        }
+        if s > hi {
+            hi = s;
+            ihi = i;
+        }
+    }
+    ((hi - lo).max(0.0), ilo, ihi)
+}
+
+/// A cheap lower bound on the best box about the unit `n`, of extent `h` along it, around
+/// any superset of the polytope's vertices: its projected area `A` (a quarter of
+/// `Σ |n·N_f|` over the faces' doubled-area normals) gives `ab ≥ A` and `a + b ≥ 2√A` for the
+/// rectangle's sides.
+fn area_bound(t: &Topo, h: f64, n: DVec3, crit: ObbCriterion) -> Score {
     let a = 0.25 * t.fnorm.iter().map(|f| f.dot(n).abs()).sum::<f64>();
-    let (lo, hi) =
-        t.v.iter()
-            .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), p| {
-                let s = p.dot(n);
-                (l.min(s), h.max(s))
-            });
-    let h = (hi - lo).max(0.0);
     // Shrink by a few ulps so rounding in the sums cannot lift the bound above the truth.
     let a = (a * (1.0 - 1e-12)).max(0.0);
     let v = h * a;
@@ -307,26 +391,23 @@ fn area_bound(t: &Topo, n: DVec3, crit: ObbCriterion) -> Score {
     }
 }
 
-/// A lower bound on the best box about `axes[0]` for any superset of the shape's vertices:
-/// the best rectangle of its own projection, with its own extent along the axis. Silhouette
-/// scores are recomputed from the vertices' extents (support ascent) so rounding in the walk
-/// cannot raise the bound above the exact one by more than `f64` rounding.
+/// A lower bound on the best box about `axes[0]`, of extent `h` along it, around any
+/// superset of the shape's vertices: the best rectangle of the shape's own projection.
 ///
 /// Also returns the indices (into the shape's vertices) of the vertex lowest along the axis
 /// and highest along `axes[1]`, as starting points for the exact evaluation's ascents.
 fn lower_bound(
     sh: Shape,
     axes: &[DVec3; 3],
+    h: f64,
     crit: ObbCriterion,
     sc: &mut Scratch,
 ) -> (Score, usize, usize) {
     let pts = sh.pts();
     let w = axes[0];
-    let (mut lo, mut hi, mut iw, mut iu, mut hu) =
-        (f64::INFINITY, f64::NEG_INFINITY, 0, 0, f64::NEG_INFINITY);
+    let (mut lo, mut iw, mut iu, mut hu) = (f64::INFINITY, 0, 0, f64::NEG_INFINITY);
     for (i, p) in pts.iter().enumerate() {
         let s = p.dot(w);
-        hi = hi.max(s);
         if s < lo {
             lo = s;
             iw = i;
@@ -338,10 +419,11 @@ fn lower_bound(
         }
     }
     let s = match sh {
-        Shape::Hull(t) if t.silhouette(w, axes[1], axes[2], sc) => {
-            calipers(&sc.hull, hi - lo, crit).0
+        Shape::Hull(t) if t.silhouette(w, axes[1], axes[2], sc) => calipers(&sc.hull, h, crit).0,
+        _ => {
+            project_hull(pts, axes[1], axes[2], w, sc);
+            calipers(&sc.hull, h, crit).0
         }
-        _ => rotate_about(Shape::Points(pts), axes, 0, crit, sc).0,
     };
     (s, iw, iu)
 }
