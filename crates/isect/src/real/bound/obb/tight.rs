@@ -211,15 +211,20 @@ fn tight_axes(hv: &[DVec3], hull: &Hull, crit: ObbCriterion) -> [DVec3; 3] {
             }
         }
     }
-    let key = |&(n, _): &(DVec3, u32)| {
+    // Dedupe on the normals rounded to 1e-9 (keys computed once, not per comparison).
+    let key = |n: DVec3| {
         (
             (n.x * 1e9).round() as i64,
             (n.y * 1e9).round() as i64,
             (n.z * 1e9).round() as i64,
         )
     };
-    normals.sort_unstable_by_key(key);
-    normals.dedup_by_key(|n| key(n));
+    let mut keyed: Vec<((i64, i64, i64), DVec3, u32)> =
+        normals.iter().map(|&(n, t)| (key(n), n, t)).collect();
+    keyed.sort_unstable_by_key(|e| e.0);
+    keyed.dedup_by_key(|e| e.0);
+    normals.clear();
+    normals.extend(keyed.iter().map(|e| (e.1, e.2)));
     let frame = |n: DVec3| {
         let u0 = any_perp(n);
         [n, u0, n.cross(u0)]
