@@ -18,8 +18,8 @@ if ! "$V/bin/python" -c "import open3d" >/dev/null 2>&1; then
   echo "open3d: installed but not importable: $("$V/bin/python" -c "import open3d" 2>&1 | tail -1)"
   echo "        (on Debian/Ubuntu it needs libusb: apt-get install libusb-1.0-0); the bench runs without it"
 fi
-"$V/bin/python" -m pip install -q cyminiball \
-  || echo "cyminiball: not installable here; the bench runs without it"
+"$V/bin/python" -m pip install -q cyminiball >/dev/null 2>&1 \
+  || echo "cyminiball: not installable here (its sdist does not build against NumPy 2); the bench runs without it"
 (cd crates/isect-py && VIRTUAL_ENV="$PWD/../../$V" "../../$V/bin/maturin" develop --release -q)
 export OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1 MKL_NUM_THREADS=1 RAYON_NUM_THREADS=1
 exec "$V/bin/python" bench/bounds_vs_peers.py "$@"
