@@ -972,7 +972,9 @@ fn part_rows() {
     let bytes4 = 4.0 * std::mem::size_of_val(&src[0][..]) as f64;
     let fam = "batch_rows_bandwidth";
     let copy = {
-        let mut dst: Vec<Vec<f32>> = src.iter().map(|v| vec![0.0; v.len()]).collect();
+        // Written once before timing: a fresh `vec![0.0; n]` is lazily mapped zero pages, and
+        // page faults on the first pass would make memcpy look slower than it is.
+        let mut dst: Vec<Vec<f32>> = src.iter().map(|v| vec![1.0; v.len()]).collect();
         gbps(fam, "memcpy 4 x (10M, 3) f32", BIG, bytes4, || {
             for (d, s) in dst.iter_mut().zip(&src) {
                 d.copy_from_slice(black_box(s));
