@@ -109,96 +109,8 @@ impl Budget {
     }
 }
 
-/// The best rotation of the box about its axis `k` over the points `pts` (exact, by calipers
-/// on the projected 2-D hull): the new score and axes. Points strictly inside the octagon of
-/// the projection's eight extremes are dropped before the hull's sort.
-fn turn(
-    pts: &[DVec3],
-    axes: &[DVec3; 3],
-    k: usize,
-    crit: ObbCriterion,
-    sc: &mut Scratch,
-) -> (Score, [DVec3; 3]) {
-    let w = axes[k];
-    let u0 = axes[(k + 1) % 3];
-    let v0 = axes[(k + 2) % 3];
-    sc.proj.clear();
-    let (mut wlo, mut whi) = (f64::INFINITY, f64::NEG_INFINITY);
-    let mut ext = [[0.0f64; 2]; 8];
-    let mut extv = [f64::NEG_INFINITY; 8];
-    for &p in pts {
-        let q = [p.dot(u0), p.dot(v0)];
-        let s = p.dot(w);
-        wlo = wlo.min(s);
-        whi = whi.max(s);
-        let keys = [
-            q[0],
-            -q[0],
-            q[1],
-            -q[1],
-            q[0] + q[1],
-            -q[0] - q[1],
-            q[0] - q[1],
-            q[1] - q[0],
-        ];
-        for j in 0..8 {
-            if keys[j] > extv[j] {
-                extv[j] = keys[j];
-                ext[j] = q;
-            }
-        }
-        sc.proj.push(q);
-    }
-    if pts.is_empty() {
-        return (score_of(DVec3::ZERO, crit), *axes);
-    }
-    if sc.proj.len() > 12 {
-        // The octagon, counter-clockwise: +x, +x+y, +y, −x+y, −x, −x−y, −y, +x−y.
-        let oct = [
-            ext[0], ext[4], ext[2], ext[7], ext[1], ext[5], ext[3], ext[6],
-        ];
-        let mut poly = [[0.0f64; 2]; 8];
-        let mut n = 0;
-        for &q in &oct {
-            if n == 0 || q != poly[n - 1] {
-                poly[n] = q;
-                n += 1;
-            }
-        }
-        while n > 1 && poly[n - 1] == poly[0] {
-            n -= 1;
-        }
-        if n >= 3 {
-            // Edges as (start, direction): q is strictly inside when strictly left of all.
-            let mut edges = [([0.0f64; 2], [0.0f64; 2]); 8];
-            for i in 0..n {
-                let a = poly[i];
-                let b = poly[if i + 1 == n { 0 } else { i + 1 }];
-                edges[i] = (a, [b[0] - a[0], b[1] - a[1]]);
-            }
-            let edges = &edges[..n];
-            sc.proj.retain(|&q| {
-                edges
-                    .iter()
-                    .any(|(a, d)| d[0] * (q[1] - a[1]) - d[1] * (q[0] - a[0]) <= 0.0)
-            });
-            sc.proj.extend_from_slice(&poly[..n]);
-        }
-    }
-    let mut proj = std::mem::take(&mut sc.proj);
-    hull2(&mut proj, &mut sc.hull);
-    sc.proj = proj;
-    let (s, e) = calipers(&sc.hull, whi - wlo, crit);
-    let u = u0 * e[0] + v0 * e[1];
-    let v = v0 * e[0] - u0 * e[1];
-    let mut out = *axes;
-    out[(k + 1) % 3] = u;
-    out[(k + 2) % 3] = v;
-    (s, out)
-}
-
 /// Coordinate descent over rotations about the box's own axes on `pts` (each step exact by
-/// [`turn`]), until no axis improves or the budget is spent.
+/// [`rotate_about`]), until no axis improves or the budget is spent.
 fn descend_budget(
     pts: &[DVec3],
     axes: [DVec3; 3],
@@ -214,7 +126,7 @@ fn descend_budget(
     // Starting past axis 0 means the box is already optimal about it.
     let mut need = if first == 0 { 3 } else { 2 };
     while budget.take(1) {
-        let (s, a) = turn(pts, &axes, k, crit, sc);
+        let (s, a) = rotate_about(Shape::Points(pts), &axes, k, crit, sc);
         if improves(s, best) {
             best = s;
             axes = orthonormalize(a);
@@ -313,7 +225,13 @@ pub fn fast(points: &[Vec3]) -> Result<Obb, BoundError> {
     for s in &seeds {
         budget.take(1);
         let ax = orthonormalize([s.1[1], s.1[2], s.1[0]]);
-        turned.push(turn(&subset, &ax, 0, crit, &mut scratch));
+        turned.push(rotate_about(
+            Shape::Points(&subset),
+            &ax,
+            0,
+            crit,
+            &mut scratch,
+        ));
     }
     turned.sort_by(|a, b| a.0 .0.total_cmp(&b.0 .0));
     let mut best: Option<(Score, [DVec3; 3])> = None;

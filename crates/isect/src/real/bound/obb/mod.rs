@@ -1135,7 +1135,7 @@ fn project_hull(pts: &[DVec3], u: DVec3, v: DVec3, w: DVec3, sc: &mut Scratch) -
         sc.hull.clear();
         return 0.0;
     }
-    if sc.proj.len() > 128 {
+    if sc.proj.len() > 12 {
         // The octagon, counter-clockwise: +x, +x+y, +y, −x+y, −x, −x−y, −y, +x−y.
         let oct = [
             ext[0], ext[4], ext[2], ext[7], ext[1], ext[5], ext[3], ext[6],
@@ -1152,16 +1152,20 @@ fn project_hull(pts: &[DVec3], u: DVec3, v: DVec3, w: DVec3, sc: &mut Scratch) -
             n -= 1;
         }
         if n >= 3 {
-            let poly = &poly[..n];
+            // Edges as (start, direction): q is strictly inside when strictly left of all.
+            let mut edges = [([0.0f64; 2], [0.0f64; 2]); 8];
+            for i in 0..n {
+                let a = poly[i];
+                let b = poly[if i + 1 == n { 0 } else { i + 1 }];
+                edges[i] = (a, [b[0] - a[0], b[1] - a[1]]);
+            }
+            let edges = &edges[..n];
             sc.proj.retain(|&q| {
-                for i in 0..n {
-                    if cross2(poly[i], poly[(i + 1) % n], q) <= 0.0 {
-                        return true;
-                    }
-                }
-                false
+                edges
+                    .iter()
+                    .any(|(a, d)| d[0] * (q[1] - a[1]) - d[1] * (q[0] - a[0]) <= 0.0)
             });
-            sc.proj.extend_from_slice(poly);
+            sc.proj.extend_from_slice(&poly[..n]);
         }
     }
     let mut proj = std::mem::take(&mut sc.proj);
