@@ -14,40 +14,17 @@
 //! so one hull serves both tight boxes), and are also tested through the plain functions.
 #[path = "support/obj_points.rs"]
 mod obj_points;
+#[path = "support/ref_bound.rs"]
+mod ref_bound;
 mod support;
 
-use support::q::*;
-
-/// Exact check of `|(p − c)·a| ≤ h` for f64 values (every f32 is one too).
-fn within(p: [f64; 3], c: [f64; 3], a: [f64; 3], h: f64) -> bool {
-    let tiny = |x: f64| x != 0.0 && x.abs() < 1e-280;
-    let any_tiny = (0..3).any(|j| tiny(p[j]) || tiny(c[j]) || tiny(a[j])) || tiny(h);
-    if !any_tiny {
-        let mut t = 0.0;
-        let mut mag = 0.0;
-        for j in 0..3 {
-            t += (p[j] - c[j]) * a[j];
-            mag += (p[j].abs() + c[j].abs()) * a[j].abs();
-        }
-        let err = 8.0 * f64::EPSILON * mag;
-        if t.is_finite() && err.is_finite() {
-            if t.abs() + err <= h {
-                return true;
-            }
-            if t.abs() - err > h {
-                return false;
-            }
-        }
-    }
-    let v = dot(&sub(&q3(p), &q3(c)), &q3(a));
-    abs(&v) <= q(h)
-}
+use ref_bound::{apply, lcg, obb_axis_within as within, rot};
 
 macro_rules! twin {
     ($m:ident, $T:ident) => {
         mod $m {
             use super::obj_points;
-            use super::within;
+            use super::{apply, lcg, rot, within};
             use isect::$T::bound::hull::{quickhull, Hull};
             use isect::$T::bound::obb::{self, ObbCriterion, ObbMethod};
             use isect::$T::geom::Obb;
@@ -109,40 +86,6 @@ macro_rules! twin {
             fn area(b: &Obb) -> f64 {
                 let h = [b.half.x as f64, b.half.y as f64, b.half.z as f64];
                 8.0 * (h[0] * h[1] + h[1] * h[2] + h[2] * h[0])
-            }
-
-            fn rot(q: [f64; 4]) -> [[f64; 3]; 3] {
-                let n = q.iter().map(|x| x * x).sum::<f64>().sqrt();
-                let [w, x, y, z] = q.map(|c| c / n);
-                [
-                    [
-                        1.0 - 2.0 * (y * y + z * z),
-                        2.0 * (x * y - w * z),
-                        2.0 * (x * z + w * y),
-                    ],
-                    [
-                        2.0 * (x * y + w * z),
-                        1.0 - 2.0 * (x * x + z * z),
-                        2.0 * (y * z - w * x),
-                    ],
-                    [
-                        2.0 * (x * z - w * y),
-                        2.0 * (y * z + w * x),
-                        1.0 - 2.0 * (x * x + y * y),
-                    ],
-                ]
-            }
-            fn apply(r: &[[f64; 3]; 3], p: [f64; 3]) -> [f64; 3] {
-                let g = |i: usize| r[i][0] * p[0] + r[i][1] * p[1] + r[i][2] * p[2];
-                [g(0), g(1), g(2)]
-            }
-
-            /// A deterministic pseudo-random sequence in [0, 1).
-            fn lcg(seed: &mut u64) -> f64 {
-                *seed = seed
-                    .wrapping_mul(6364136223846793005)
-                    .wrapping_add(1442695040888963407);
-                (*seed >> 11) as f64 / (1u64 << 53) as f64
             }
 
             proptest! {
