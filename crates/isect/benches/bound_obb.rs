@@ -9,6 +9,7 @@
 //! ratios are `n/a`. `DETAIL` rows give the tight boxes' volume, area and time for each mesh
 //! as supplied, for side-by-side checks against other libraries.
 
+mod common_mesh;
 #[path = "../tests/support/obj_points.rs"]
 mod obj_points;
 
@@ -43,24 +44,7 @@ fn rotations() -> Vec<[[f64; 3]; 3]> {
         if !(0.1..=1.0).contains(&n) {
             continue;
         }
-        let [w, x, y, z] = q.map(|v| v / n);
-        out.push([
-            [
-                1.0 - 2.0 * (y * y + z * z),
-                2.0 * (x * y - w * z),
-                2.0 * (x * z + w * y),
-            ],
-            [
-                2.0 * (x * y + w * z),
-                1.0 - 2.0 * (x * x + z * z),
-                2.0 * (y * z - w * x),
-            ],
-            [
-                2.0 * (x * z - w * y),
-                2.0 * (y * z + w * x),
-                1.0 - 2.0 * (x * x + y * y),
-            ],
-        ]);
+        out.push(common_mesh::quat_matrix(q.map(|v| v / n)));
     }
     out
 }

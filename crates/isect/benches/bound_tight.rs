@@ -62,24 +62,7 @@ fn rotations() -> Vec<[[f64; 3]; 3]> {
         if !(0.1..=1.0).contains(&n) {
             continue;
         }
-        let [w, x, y, z] = q.map(|v| v / n);
-        out.push([
-            [
-                1.0 - 2.0 * (y * y + z * z),
-                2.0 * (x * y - w * z),
-                2.0 * (x * z + w * y),
-            ],
-            [
-                2.0 * (x * y + w * z),
-                1.0 - 2.0 * (x * x + z * z),
-                2.0 * (y * z - w * x),
-            ],
-            [
-                2.0 * (x * z - w * y),
-                2.0 * (y * z + w * x),
-                1.0 - 2.0 * (x * x + y * y),
-            ],
-        ]);
+        out.push(common_mesh::quat_matrix(q.map(|v| v / n)));
     }
     out
 }

@@ -36,3 +36,25 @@ pub fn load(name: &str) -> Option<TriMesh> {
         }
     }
 }
+
+/// The rotation matrix of the unit quaternion `[w, x, y, z]` (for the benches' fixed random
+/// orientations).
+pub fn quat_matrix([w, x, y, z]: [f64; 4]) -> [[f64; 3]; 3] {
+    [
+        [
+            1.0 - 2.0 * (y * y + z * z),
+            2.0 * (x * y - w * z),
+            2.0 * (x * z + w * y),
+        ],
+        [
+            2.0 * (x * y + w * z),
+            1.0 - 2.0 * (x * x + z * z),
+            2.0 * (y * z - w * x),
+        ],
+        [
+            2.0 * (x * z - w * y),
+            2.0 * (y * z + w * x),
+            1.0 - 2.0 * (x * x + y * y),
+        ],
+    ]
+}
