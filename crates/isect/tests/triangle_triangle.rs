@@ -287,6 +287,30 @@ macro_rules! twin {
                 Ok(())
             }
 
+            /// Known bug, found by `exact_on_huge_and_tiny` in session 3 and kept here as a
+            /// fixed case: two triangles that are collinear (zero-area) before the `1e-20`
+            /// scaling, whose rounding then makes them near-degenerate slivers. In the `f64`
+            /// twin an end of the segment that is an input vertex comes back a rounding away
+            /// from it (`[1.75e-20, 1.2500000000000001e-20, 1.9999999999999996e-20]`), not the
+            /// vertex exactly, against the documented guarantee. Ignored so that CI stays
+            /// green until it is fixed; run it with `--ignored`.
+            #[test]
+            #[ignore]
+            fn known_bug_vertex_end_of_tiny_collinear_pair() {
+                let p: (Tri, Tri) = (
+                    [[-0.5, -1.0, -1.0], [1.0, 0.5, 1.0], [1.75, 1.25, 2.0]],
+                    [
+                        [1.0, 0.5, 1.0],
+                        [-1.625, -2.125, -2.5],
+                        [-1.25, -1.75, -2.0],
+                    ],
+                );
+                let (t1, t2) = super::scaled(p, 1e-20);
+                if let Err(e) = check(&t1, &t2) {
+                    panic!("{e}");
+                }
+            }
+
             proptest! {
                 #![proptest_config(ProptestConfig::with_cases(400))]
 
