@@ -6,6 +6,11 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
+# Property tests draw from a fixed seed here, so that this command gives the same verdict on
+# every run and machine; scripts/soak.sh runs them with fresh random seeds and more cases to
+# look for new counterexamples. Set PROPTEST_RNG_SEED yourself to pick another seed.
+export PROPTEST_RNG_SEED="${PROPTEST_RNG_SEED:-20261215}"
+
 echo "== cargo fmt --check"
 cargo fmt --all -- --check
 echo "== cargo clippy"

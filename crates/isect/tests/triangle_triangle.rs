@@ -259,16 +259,25 @@ macro_rules! twin {
                         let (e0, e1) = r::extremes(&pts);
                         prop_assert!(e0 != e1, "Segment but exact set is a point");
                         let (a, b) = (f(s.a), f(s.b));
-                        let straight = d2(a, &e0).max(d2(b, &e1));
-                        let crossed = d2(a, &e1).max(d2(b, &e0));
-                        let err = straight.min(crossed);
-                        prop_assert!(err <= b2, "segment off by {} > {}", err.sqrt(), beta);
-                        // An end that is an input vertex is returned exactly.
-                        let (m0, m1) = if straight <= crossed { (a, b) } else { (b, a) };
-                        for (m, e) in [(m0, &e0), (m1, &e1)] {
-                            if vertices.iter().any(|v| q3(*v) == *e) {
-                                prop_assert!(q3(m) == *e, "vertex end {:?} not exact", m);
+                        // Each way of matching the returned ends to the exact ones: within
+                        // the bound, and an exact end that is an input vertex is returned
+                        // exactly. On a segment shorter than the rounding bound the nearer
+                        // match need not be the right one, so either may pass.
+                        let is_vertex = |e: &Q3| vertices.iter().any(|v| q3(*v) == *e);
+                        let fits = |m0: V3, m1: V3| -> Result<(), String> {
+                            let err = d2(m0, &e0).max(d2(m1, &e1));
+                            if err > b2 {
+                                return Err(format!("segment off by {} > {}", err.sqrt(), beta));
                             }
+                            for (m, e) in [(m0, &e0), (m1, &e1)] {
+                                if is_vertex(e) && q3(m) != *e {
+                                    return Err(format!("vertex end {:?} not exact", m));
+                                }
+                            }
+                            Ok(())
+                        };
+                        if let (Err(x), Err(_)) = (fits(a, b), fits(b, a)) {
+                            return Err(TestCaseError::fail(x));
                         }
                     }
                     TriangleIntersection::Coplanar(poly) => {
@@ -287,27 +296,33 @@ macro_rules! twin {
                 Ok(())
             }
 
-            /// Known bug, found by `exact_on_huge_and_tiny` in session 3 and kept here as a
-            /// fixed case: two triangles that are collinear (zero-area) before the `1e-20`
-            /// scaling, whose rounding then makes them near-degenerate slivers. In the `f64`
-            /// twin an end of the segment that is an input vertex comes back a rounding away
-            /// from it (`[1.75e-20, 1.2500000000000001e-20, 1.9999999999999996e-20]`), not the
-            /// vertex exactly, against the documented guarantee. Ignored so that CI stays
-            /// green until it is fixed; run it with `--ignored`.
+            /// Two pairs found by `exact_on_huge_and_tiny`: at the `1e-20` scale the rounded
+            /// inputs make the exact set a segment shorter than the rounding bound, from an
+            /// input vertex (returned exactly) to a computed end a rounding away from it. The
+            /// check must match the ends by exactness, not by nearness alone.
             #[test]
-            #[ignore]
-            fn known_bug_vertex_end_of_tiny_collinear_pair() {
-                let p: (Tri, Tri) = (
-                    [[-0.5, -1.0, -1.0], [1.0, 0.5, 1.0], [1.75, 1.25, 2.0]],
-                    [
-                        [1.0, 0.5, 1.0],
-                        [-1.625, -2.125, -2.5],
-                        [-1.25, -1.75, -2.0],
-                    ],
-                );
-                let (t1, t2) = super::scaled(p, 1e-20);
-                if let Err(e) = check(&t1, &t2) {
-                    panic!("{e}");
+            fn tiny_segment_from_a_vertex() {
+                let pairs: [(Tri, Tri); 2] = [
+                    (
+                        [[-0.5, -1.0, -1.0], [1.0, 0.5, 1.0], [1.75, 1.25, 2.0]],
+                        [
+                            [1.0, 0.5, 1.0],
+                            [-1.625, -2.125, -2.5],
+                            [-1.25, -1.75, -2.0],
+                        ],
+                    ),
+                    (
+                        [[-2.0, -2.0, 1.5], [-2.0, 0.0, 1.5], [-2.0, 0.5, 1.0]],
+                        [[-2.0, -0.75, 1.25], [0.0, 0.0, 0.0], [-3.5, 0.0, -2.0]],
+                    ),
+                ];
+                for p in pairs {
+                    for s in [1.0, 1e-20, 1e20] {
+                        let (t1, t2) = super::scaled(p, s);
+                        if let Err(e) = check(&t1, &t2) {
+                            panic!("scale {s}: {e}");
+                        }
+                    }
                 }
             }
 
