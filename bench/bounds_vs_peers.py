@@ -8,8 +8,9 @@ into it and runs this file single-threaded). By hand, in a venv that has isect a
 Every mesh is bounded by its referenced vertices (``isect.load(...).referenced_vertices()``),
 as float64 for everyone (isect runs its float64 twin on the same values the peers get), as
 supplied and under N fixed random rotations (seed 20240611, N = 16 by default). Times are
-process CPU time (``time.process_time``) per call, repeated until 50 ms have passed (slow calls
-run once), with OMP / OpenBLAS / MKL threads set to 1; "ns/v" is nanoseconds per vertex.
+process CPU time (``time.process_time``) per call: after one warm-up call, the least of 3
+batches of calls of about 17 ms each, with the clock read once per batch (calls of 50 ms or
+more run once), with OMP / OpenBLAS / MKL threads set to 1; "ns/v" is nanoseconds per vertex.
 
 - Spheres: isect welzl against trimesh.nsphere.minimum_nsphere and cyminiball (exact minimal
   spheres): their radius ratio and time. isect's approximations (fast, ritter, epos6/14/26,
@@ -87,15 +88,29 @@ FLOOR_TEXT = {
 }
 
 
-def cpu_timed(f: Callable[[], Any], min_time: float = MIN_TIME, max_reps: int = 200) -> Tuple[Any, float]:
-    """(result, CPU seconds per call): repeated until min_time has passed."""
+def cpu_timed(f: Callable[[], Any], min_time: float = MIN_TIME) -> Tuple[Any, float]:
+    """(result, CPU seconds per call), the same way for isect and for every peer.
+
+    The first call is timed on its own; if it takes ``min_time`` or more (the slow peers), that
+    is the answer. Otherwise it was a warm-up, and the call is timed in 3 batches of calls
+    between two clock reads, each batch about ``min_time / 3`` long, and the least per-call
+    time of the three is the answer (as ``timeit`` does). Reading the process CPU clock is a
+    system call of about half a microsecond: reading it once per call, as this script did
+    before, added that to every call and counted a cold first call in."""
     t0 = time.process_time()
     out = f()
-    n = 1
-    while time.process_time() - t0 < min_time and n < max_reps:
-        out = f()
-        n += 1
-    return out, (time.process_time() - t0) / n
+    first = time.process_time() - t0
+    if first >= min_time:
+        return out, first
+    per = max(first, 1e-7)
+    n = max(1, int(min_time / 3 / per))
+    best = math.inf
+    for _ in range(3):
+        t0 = time.process_time()
+        for _ in range(n):
+            out = f()
+        best = min(best, (time.process_time() - t0) / n)
+    return out, best
 
 
 def rotations(n: int) -> List[np.ndarray]:
@@ -540,7 +555,7 @@ def call_overhead() -> None:
                      ("fast sphere", lambda: isect.bounding_sphere(p, "fast")),
                      ("fast OBB", lambda: isect.obb(p, "fast")),
                      ("tight OBB", lambda: isect.obb(p, "tight"))):
-        _, t = cpu_timed(f, min_time=0.2, max_reps=100000)
+        _, t = cpu_timed(f, min_time=0.2)
         parts.append(f"{label} {t * 1e6:.2f} us")
     print("per-call cost on 8 points (Python entry, checks, copies; included in every time below, not subtracted): "
           + ", ".join(parts))
