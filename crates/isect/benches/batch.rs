@@ -1040,6 +1040,85 @@ fn part_rows() {
         },
     );
     line(&format!("aabb_aabb_rows best({best})"), g);
+
+    // Two threads, wall clock (the machine's two cores): the read ceiling of the memory system
+    // as a two-thread caller (the Python binding, on rayon) sees it, against a single-thread
+    // memcpy timed the same way, as NumPy's copyto runs.
+    let wall = |mut pass: Box<dyn FnMut() + '_>| -> f64 {
+        pass();
+        (0..5)
+            .map(|_| {
+                let t = std::time::Instant::now();
+                pass();
+                t.elapsed().as_secs_f64()
+            })
+            .fold(f64::INFINITY, f64::min)
+    };
+    fn half(s: &[f32], h: usize) -> &[f32] {
+        let (a, b) = s.split_at((BIG / 2) * 3);
+        if h == 0 {
+            a
+        } else {
+            b
+        }
+    }
+    let mut dst: Vec<Vec<f32>> = src.iter().map(|v| vec![1.0; v.len()]).collect();
+    let copy_w = bytes4
+        / wall(Box::new(|| {
+            for (d, s) in dst.iter_mut().zip(&src) {
+                d.copy_from_slice(black_box(s));
+            }
+            black_box(&dst[3][BIG]);
+        }))
+        / 1e9;
+    let read2 = bytes4
+        / wall(Box::new(|| {
+            std::thread::scope(|sc| {
+                for h in 0..2 {
+                    let src = &src;
+                    sc.spawn(move || {
+                        let mut x = [0u32; 16];
+                        for s in src {
+                            let part = half(s, h);
+                            for c in black_box(part).chunks_exact(16) {
+                                for (xi, v) in x.iter_mut().zip(c) {
+                                    *xi ^= v.to_bits();
+                                }
+                            }
+                        }
+                        black_box(x);
+                    });
+                }
+            })
+        }))
+        / 1e9;
+    let (o1, o2) = out.split_at_mut(BIG / 2);
+    let mut outs = [o1, o2];
+    let pairs2 = bytes4
+        / wall(Box::new(|| {
+            std::thread::scope(|sc| {
+                for (h, o) in outs.iter_mut().enumerate() {
+                    let src = &src;
+                    sc.spawn(move || {
+                        let r = batch::aabb_aabb_pairs_rows(
+                            black_box(half(&src[0], h)),
+                            black_box(half(&src[1], h)),
+                            black_box(half(&src[2], h)),
+                            black_box(half(&src[3], h)),
+                            o,
+                        );
+                        black_box(r.is_ok());
+                    });
+                }
+            })
+        }))
+        / 1e9;
+    println!(
+        "BANDWIDTH2 wall clock: memcpy 1 thread {copy_w:>6.2} GB/s copied ({:>5.2} read+write); read-only sweep 2 threads {read2:>6.2} GB/s ({:>5.1}% of read+write copy); aabb_aabb_pairs_rows 2 threads {pairs2:>6.2} GB/s input read ({:>5.1}% of read+write copy)",
+        2.0 * copy_w,
+        100.0 * read2 / (2.0 * copy_w),
+        100.0 * pairs2 / (2.0 * copy_w)
+    );
 }
 
 fn main() {
