@@ -10,7 +10,9 @@
 //!
 //! Each row repeats the same `common::N_CASES` (1,024) cases, which lets the branch predictor
 //! learn every outcome; the `16K` row runs the default slabs over `common::N_CASES_LARGE`
-//! cases (in L2 cache), too many to learn.
+//! cases (in L2 cache), too many to learn. The `baseline: naive book code` rows time the
+//! book's slabs written plainly (no parallel-axis, NaN or rounding rule) in the same process,
+//! as a calibration of the machine.
 #[path = "common/mod.rs"]
 mod common;
 
@@ -126,6 +128,28 @@ macro_rules! bench_twin {
             run!(large, "16K slabs (default)", rate, |r: &Ray, b: &Aabb| b
                 .ray_cast(r)
                 .map(|h| h.t));
+            if $all {
+                // The book's slabs (§22.7.1) as most code writes them, on the ray's stored
+                // reciprocal: no parallel-axis or NaN rule, no widening. A calibration of
+                // this machine, not a method: the default row should be near it.
+                let naive = |r: &Ray, b: &Aabb| -> Option<Real> {
+                    let (o, inv) = (r.origin, r.inv_dir);
+                    let (mut tn, mut tf) = (r.t_min, r.t_max);
+                    for k in 0..3 {
+                        let t1 = (b.min[k] - o[k]) * inv[k];
+                        let t2 = (b.max[k] - o[k]) * inv[k];
+                        tn = tn.max(t1.min(t2));
+                        tf = tf.min(t1.max(t2));
+                    }
+                    if tn <= tf {
+                        Some(tn)
+                    } else {
+                        None
+                    }
+                };
+                run!(boxes, "baseline: naive book code", rate, naive);
+                run!(large, "16K baseline: naive book code", rate, naive);
+            }
             run!(boxes, "slabs_exact", rate, |r: &Ray, b: &Aabb| {
                 if slabs_exact(r, b) {
                     Some(1.0)
