@@ -5,7 +5,9 @@
 //!
 //! Rows: `TABLE bound_sphere <method> <mesh> <ns/vertex> ns/vertex ratio mean <m> max <x>`,
 //! and per method an `ALL` row (vertex-weighted time; mean and max ratio over every set).
-//! `ISECT_MESHES` overrides the folder; `ISECT_BENCH_MS` the CPU budget per (method, mesh).
+//! `ISECT_MESHES` overrides the folder; `ISECT_BENCH_MS` the CPU budget per (method, mesh);
+//! `ISECT_BENCH_MESH` keeps the meshes whose name contains it; `ISECT_BENCH_METHODS` (comma
+//! separated, e.g. `welzl_f64,fast_f64`) keeps those rows.
 
 #[path = "../tests/support/mesh_files.rs"]
 mod mesh_files;
@@ -70,6 +72,10 @@ fn main() {
         .and_then(|s| s.parse().ok())
         .unwrap_or(60);
     let only: Option<String> = std::env::var("ISECT_BENCH_MESH").ok();
+    let methods: Option<Vec<String>> = std::env::var("ISECT_BENCH_METHODS")
+        .ok()
+        .map(|s| s.split(',').map(str::to_string).collect());
+    let wanted = |name: &str| methods.as_ref().is_none_or(|m| m.iter().any(|x| x == name));
     let rots = rotations(16);
     let meshes = mesh_files::load_all(&dir);
     // Per method: (total ns, total vertices, sum of ratios, count, max ratio).
@@ -90,6 +96,9 @@ fn main() {
             .collect();
         let name = mesh.name.rsplit_once('.').map_or(&*mesh.name, |x| x.0);
         for (mi, &method) in SphereMethod::ALL.iter().enumerate() {
+            if !wanted(method.name()) {
+                continue;
+            }
             let ratios: Vec<f64> = sets
                 .iter()
                 .zip(&exact)
@@ -145,6 +154,9 @@ fn main() {
         .into_iter()
         .enumerate()
         {
+            if !wanted(label) {
+                continue;
+            }
             let ratios: Vec<f64> = sets64
                 .iter()
                 .zip(&exact64)
@@ -197,5 +209,33 @@ fn main() {
             a.2 / a.3 as f64,
             a.4
         );
+    }
+    // Fixed costs: small random sets (f64, the Python layer's twin), ns per call.
+    let mut rng = rand_pcg::Pcg64::seed_from_u64(8);
+    for n in [8usize, 64] {
+        let set: Vec<glam::DVec3> = (0..n)
+            .map(|_| glam::DVec3::new(rng.gen(), rng.gen(), rng.gen()))
+            .collect();
+        for method in isect::f64::bound::sphere::SphereMethod::ALL {
+            if !wanted(&format!("{}_f64", method.name())) && !wanted("small") {
+                continue;
+            }
+            let start = cpu_time::ProcessTime::now();
+            let mut reps = 0u64;
+            while start.elapsed().as_millis() < budget_ms as u128 || reps == 0 {
+                for _ in 0..100 {
+                    black_box(
+                        isect::f64::bound::sphere::bounding_sphere(black_box(&set), method).ok(),
+                    );
+                }
+                reps += 100;
+            }
+            println!(
+                "TABLE bound_sphere_small {:<9} n={:<3} {:>8.1} ns/call (f64)",
+                method.name(),
+                n,
+                start.elapsed().as_nanos() as f64 / reps as f64
+            );
+        }
     }
 }

@@ -208,6 +208,38 @@ macro_rules! twin_tests {
                     check_welzl(&pts(&set));
                 }
 
+                /// Sets past the vector passes' blocks (4 and 8 points) and their tails, with
+                /// the grid's and coarse sets' ties and duplicates: still the exact minimum.
+                #[test]
+                fn welzl_is_the_exact_minimum_past_one_block(set in prop_oneof![
+                    prop::collection::vec(gen::vec3_random(), 9..15),
+                    prop::collection::vec(gen::vec3_grid(), 9..15),
+                    prop::collection::vec(gen::vec3_coarse(), 9..15),
+                ]) {
+                    check_welzl(&pts(&set));
+                }
+
+                /// The axis-extreme scan (first index on ties, vector blocks of 8 and the
+                /// tail) as the references see it: Ritter's and EPOS-6's spheres depend on
+                /// which extreme points it picks.
+                #[test]
+                fn ritter_matches_the_reference_on_ties(set in prop_oneof![
+                    prop::collection::vec(gen::vec3_coarse(), 1..70),
+                    prop::collection::vec(gen::vec3_grid(), 1..70),
+                ]) {
+                    let ps = pts(&set);
+                    let exact: Vec<[f64; 3]> = ps.iter().map(|&p| a(p)).collect();
+                    for (name, s, (c, r)) in [
+                        ("ritter", ritter(&ps).unwrap(), rb::ritter_sphere(&exact)),
+                        ("two_pass", two_pass(&ps).unwrap(), rb::two_pass_sphere(&exact)),
+                    ] {
+                        let tol = 1e-5 * (r + norm(c)) + 1e-12;
+                        prop_assert!(dist(a(s.center), c) <= tol, "{name} centre {:?} vs {c:?}", s.center);
+                        prop_assert!((s.radius as f64 - r).abs() <= tol, "{name} radius {} vs {r}", s.radius);
+                        check_contains(&s, &ps, name);
+                    }
+                }
+
                 #[test]
                 fn welzl_on_scaled_sets(set in small_set(), e in prop_oneof![Just(-66i32), Just(66), Just(-20), Just(20)]) {
                     // 2^±66 ≈ 1e±20: exact scaling of the coordinates.

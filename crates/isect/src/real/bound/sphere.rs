@@ -196,7 +196,7 @@ fn radius_real(bound: f64, floor: f64) -> Result<Real, BoundError> {
 fn contain(points: &[Vec3], c: P, floor: f64) -> Result<Sphere, BoundError> {
     let center = to_real(c)?;
     let mut none = Vec::new();
-    let (s, _) = collect_direct(points, center, Real::INFINITY, &mut none);
+    let s = collect_direct(points, center, Real::INFINITY, &mut none);
     let bound = bound_from_max_d2_real(points, center, s);
     Ok(Sphere {
         center,
@@ -229,6 +229,23 @@ struct Scan {
 
 fn scan(points: &[Vec3]) -> Result<Scan, BoundError> {
     let first = *points.first().ok_or(BoundError::Empty)?;
+    #[cfg(target_arch = "x86_64")]
+    if let Some(flat) = packed_f64(points) {
+        if simd_ok() {
+            // SAFETY: `simd_ok` checked that this CPU runs AVX2.
+            let ex = unsafe { x86::scan(flat) };
+            if !ex.finite {
+                let index = points.iter().position(|p| !p.is_finite()).unwrap_or(0);
+                return Err(BoundError::NonFinite { index });
+            }
+            return Ok(Scan {
+                lo: ex.lo,
+                hi: ex.hi,
+                lo_i: ex.lo_i,
+                hi_i: ex.hi_i,
+            });
+        }
+    }
     let (mut lo, mut hi) = (first, first);
     let (mut lo_i, mut hi_i) = ([0usize; 3], [0usize; 3]);
     // `p · 0` is 0 for a finite point and NaN otherwise: one sum flags any bad point.
@@ -537,13 +554,18 @@ impl Mb {
                 return false;
             }
             let mut vm = sub(p, self.q0);
+            // Classical Gram–Schmidt against v[1..m] (coefficients from the original vm),
+            // as plain indexed loops over at most three vectors.
             let mut a = [0.0f64; 4];
-            for (i, ai) in a.iter_mut().enumerate().take(m).skip(1) {
-                *ai = 2.0 * dot(self.v[i], vm) / self.z[i];
+            #[allow(clippy::needless_range_loop)] // fixed-size arrays, indices 1..m
+            for i in 1..m {
+                a[i] = 2.0 * dot(self.v[i], vm) / self.z[i];
             }
-            for (i, ai) in a.iter().enumerate().take(m).skip(1) {
-                for (x, vi) in vm.iter_mut().zip(self.v[i]) {
-                    *x -= ai * vi;
+            #[allow(clippy::needless_range_loop)]
+            for i in 1..m {
+                let (ai, vi) = (a[i], self.v[i]);
+                for (x, v) in vm.iter_mut().zip(vi) {
+                    *x -= ai * v;
                 }
             }
             let z = 2.0 * dot(vm, vm);
@@ -603,6 +625,59 @@ fn small_ball(list: &mut [P]) -> (P, f64, usize) {
     let n = list.len();
     mtf(list, n, &mut mb, &mut se);
     (mb.cur_c, mb.cur_r2.max(0.0), se.min(n))
+}
+
+/// The minimum ball of `work` (search coordinates) by Gärtner's pivoting, continued from the
+/// ball `(c, r2)` whose support is `work[..se]` (`se = 0`: no ball yet). Each step takes the
+/// point farthest outside the current ball (the pivot), refits support ∪ pivot with the pivot
+/// on the boundary ([`mtf`] over the at most four support points) and moves the pivot to the
+/// front, until no point is outside (up to [`MTF_TOL`]) or a refit no longer grows the ball
+/// (rounding). Returns the ball and the size of its support, moved to the front of `work`.
+///
+/// The result is the minimum ball of `work` as [`small_ball`]'s: a ball that is the
+/// minimum ball of its support and has no point of `work` outside it is the minimum ball of
+/// `work`. Each step costs one scan of `work` and a fit of at most five points.
+fn pivot_ball(work: &mut [P], mut c: P, mut r2: f64, mut se: usize) -> (P, f64, usize) {
+    let n = work.len();
+    if n == 0 {
+        return (c, r2.max(0.0), 0);
+    }
+    if se == 0 || r2 < 0.0 {
+        c = work[0];
+        r2 = 0.0;
+        se = 1;
+    }
+    let mut se = se.min(n);
+    // Each step grows the ball strictly; the cap only guards against rounding-level creep.
+    for _ in 0..(4 * n + 64) {
+        let tol = MTF_TOL * r2;
+        let mut best = tol;
+        let mut piv = usize::MAX;
+        for (i, &q) in work.iter().enumerate().skip(se) {
+            let e = d2(q, c) - r2;
+            if e > best {
+                best = e;
+                piv = i;
+            }
+        }
+        if piv == usize::MAX {
+            break;
+        }
+        let mut mb = Mb::new();
+        if !mb.push(work[piv]) {
+            break;
+        }
+        let mut se2 = 0;
+        mtf(work, se, &mut mb, &mut se2);
+        if !(mb.cur_r2 > r2 && mb.cur_r2.is_finite()) {
+            break;
+        }
+        c = mb.cur_c;
+        r2 = mb.cur_r2;
+        work[..=piv].rotate_right(1);
+        se = (se2 + 1).min(n);
+    }
+    (c, r2.max(0.0), se)
 }
 
 /// SplitMix64: the fixed-seed generator of Welzl's random order.
@@ -698,24 +773,21 @@ struct Fit {
     c: P,
     r2: f64,
     work: Vec<P>,
-    rng: Rng,
 }
 
 impl Fit {
-    /// The exact ball of `work`, taken in a random order (fixed seed).
+    /// The exact ball of `work` ([`pivot_ball`]; deterministic).
     fn new(mut work: Vec<P>) -> Self {
-        let mut rng = Rng(SEED);
-        rng.shuffle(&mut work);
-        let (c, r2, se) = small_ball(&mut work);
+        let (c, r2, se) = pivot_ball(&mut work, [0.0; 3], -1.0, 0);
         work.truncate(se);
-        Self { c, r2, work, rng }
+        Self { c, r2, work }
     }
 
     /// Passes over `points`: each collects the points outside the current ball and (at most
-    /// `refits` times) refits support ∪ outliers exactly. Stops when no point is outside,
-    /// when a refit no longer grows the ball (rounding), or when the refits are spent.
-    /// Returns the last pass's rounded centre and largest computed squared distance (in the
-    /// twin's precision; meaningful when `frame.direct`).
+    /// `refits` times) refits support ∪ outliers exactly ([`pivot_ball`]). Stops when no
+    /// point is outside, when a refit no longer grows the ball (rounding), or when the refits
+    /// are spent. Returns the last pass's rounded centre and largest computed squared
+    /// distance (in the twin's precision; meaningful when `frame.direct`).
     fn run(
         &mut self,
         points: &[Vec3],
@@ -732,31 +804,24 @@ impl Fit {
             let rs = self.r2.sqrt() + d2(cs, self.c).sqrt();
             let thr_s = rs * rs * (1.0 + 2.0 * MTF_TOL);
             out.clear();
-            let (smax, far) = if frame.direct {
+            let smax = if frame.direct {
                 // Distances in the twin's precision: a margin over their rounding.
                 let thr = thr_s * (frame.inv * frame.inv) * (1.0 + 16.0 * U_REAL);
                 collect_direct(points, cw, thr as Real, &mut out)
             } else {
-                let (s, far) = collect_search(points, frame, cs, thr_s, &mut out);
-                (s as Real, far)
+                collect_search(points, frame, cs, thr_s, &mut out) as Real
             };
             if out.is_empty() || done >= refits {
                 return Ok((cw, smax));
             }
             done += 1;
-            // New working set: the support, the farthest outlier, then the others at random.
+            // New working set: the support, then the outliers; the pivoting takes the
+            // farthest first.
             let before = self.work.len();
-            if let Some(k) = out.iter().position(|&i| i == far) {
-                out.swap(0, k);
-            }
-            if let Some((_, rest)) = out.split_first_mut() {
-                self.rng.shuffle(rest);
-            }
             for &i in &out {
                 self.work.push(frame.to_search(point(points, i)));
             }
-            // Welzl's order: support first (move-to-front), new points after.
-            let (nc, nr2, se) = small_ball(&mut self.work);
+            let (nc, nr2, se) = pivot_ball(&mut self.work, self.c, self.r2, before);
             if !(nr2 > self.r2 && nr2.is_finite()) {
                 self.work.truncate(before);
                 return Ok((cw, smax));
@@ -812,11 +877,20 @@ fn chunk_max(s: &[Real; CHUNK]) -> Real {
 }
 
 /// One pass in the input's coordinates around `c`, in the twin's precision: pushes the index
-/// of every point with computed squared distance above `thr`; returns the largest computed
-/// squared distance (see [`bound_from_max_d2_real`]) and the index of its point.
-fn collect_direct(points: &[Vec3], c: Vec3, thr: Real, out: &mut Vec<usize>) -> (Real, usize) {
+/// of every point with computed squared distance above `thr` (in index order); returns the
+/// largest computed squared distance (see [`bound_from_max_d2_real`]). Each distance is
+/// `s = (dx² + dy²) + dz²` with `d = p − c`, rounded step by step, on every path (the vector
+/// path of the `f64` twin computes the same values, four points at a time).
+fn collect_direct(points: &[Vec3], c: Vec3, thr: Real, out: &mut Vec<usize>) -> Real {
+    #[cfg(target_arch = "x86_64")]
+    if let Some(flat) = packed_f64(points) {
+        if simd_ok() {
+            let c = to_f64x3(c);
+            // SAFETY: `simd_ok` checked that this CPU runs AVX2 (which includes AVX).
+            return unsafe { x86::collect(flat, c, thr as f64, out) } as Real;
+        }
+    }
     let mut best: Real = 0.0;
-    let mut far = 0usize;
     for (ci, ch) in points.chunks(CHUNK).enumerate() {
         let mut s: [Real; CHUNK] = [0.0; CHUNK];
         let dist2 = |p: Vec3| {
@@ -835,19 +909,256 @@ fn collect_direct(points: &[Vec3], c: Vec3, thr: Real, out: &mut Vec<usize>) -> 
             }
         }
         let m = chunk_max(&s);
-        if m > thr || m > best {
+        best = if m > best { m } else { best };
+        if m > thr {
             for (j, &sj) in s.iter().enumerate().take(ch.len()) {
                 if sj > thr {
                     out.push(ci * CHUNK + j);
                 }
-                if sj > best {
-                    best = sj;
-                    far = ci * CHUNK + j;
-                }
             }
         }
     }
-    (best, far)
+    best
+}
+
+/// The points as `3n` packed `f64` values `x0 y0 z0 x1 …` when this twin's vector is three
+/// packed `f64` (glam's `DVec3`, the `f64` twin); `None` in the `f32` twin (`Vec3A`, padded).
+#[inline(always)]
+fn packed_f64(points: &[Vec3]) -> Option<&[f64]> {
+    if !IS_F32
+        && core::mem::size_of::<Vec3>() == 3 * core::mem::size_of::<f64>()
+        && core::mem::align_of::<Vec3>() == core::mem::align_of::<f64>()
+    {
+        // SAFETY: with these sizes and alignment `Vec3` is glam's `DVec3`, a `#[repr(C)]`
+        // struct of exactly the three `f64` fields x, y, z (no padding), so `n` vectors are
+        // `3n` consecutive, aligned `f64` values, borrowed for as long as `points`.
+        Some(unsafe {
+            core::slice::from_raw_parts(points.as_ptr().cast::<f64>(), 3 * points.len())
+        })
+    } else {
+        None
+    }
+}
+
+/// Whether the vector passes may run (AVX2 detected once and cached by the batch module).
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+fn simd_ok() -> bool {
+    super::super::batch::Backend::Avx2.is_available()
+}
+
+/// The `f64` twin's passes over packed points with AVX: four points per step, transposed to
+/// one point per lane, the arithmetic identical to the scalar passes.
+#[cfg(target_arch = "x86_64")]
+mod x86 {
+    use core::arch::x86_64::*;
+
+    /// Four packed points `a = [x0 y0 z0 x1]`, `b = [y1 z1 x2 y2]`, `c = [z2 x3 y3 z3]` as
+    /// `(x, y, z)`, lane `j` holding point `j`.
+    #[inline(always)]
+    unsafe fn soa(a: __m256d, b: __m256d, c: __m256d) -> (__m256d, __m256d, __m256d) {
+        // SAFETY (whole body): register operations of AVX, which the caller runs.
+        unsafe {
+            let lo = _mm256_blend_pd::<0b1100>(a, b); // x0 y0 x2 y2
+            let mid = _mm256_permute2f128_pd::<0x21>(a, c); // z0 x1 z2 x3
+            let hi = _mm256_blend_pd::<0b1100>(b, c); // y1 z1 y3 z3
+            (
+                _mm256_blend_pd::<0b1010>(lo, mid),
+                _mm256_shuffle_pd::<0b0101>(lo, hi),
+                _mm256_blend_pd::<0b1010>(mid, hi),
+            )
+        }
+    }
+
+    /// [`super::collect_direct`] on packed points: the index of every point whose computed
+    /// `(dx² + dy²) + dz²` exceeds `thr` is pushed (in order), and the largest is returned.
+    ///
+    /// # Safety
+    /// The CPU must support AVX2.
+    #[target_feature(enable = "avx2")]
+    pub(super) unsafe fn collect(flat: &[f64], c: [f64; 3], thr: f64, out: &mut Vec<usize>) -> f64 {
+        let n = flat.len() / 3;
+        let blocks = n / 4;
+        let mut best = 0.0f64;
+        // SAFETY: every load reads 4 values inside `flat[12·b .. 12·b + 12]` for a block
+        // `b < n / 4`, so within the slice; the rest are register operations of AVX2.
+        unsafe {
+            let ca = _mm256_setr_pd(c[0], c[1], c[2], c[0]);
+            let cb = _mm256_setr_pd(c[1], c[2], c[0], c[1]);
+            let cc = _mm256_setr_pd(c[2], c[0], c[1], c[2]);
+            let vt = _mm256_set1_pd(thr);
+            let mut vb = _mm256_setzero_pd();
+            let p = flat.as_ptr();
+            for b in 0..blocks {
+                let q = p.add(12 * b);
+                let da = _mm256_sub_pd(_mm256_loadu_pd(q), ca);
+                let db = _mm256_sub_pd(_mm256_loadu_pd(q.add(4)), cb);
+                let dc = _mm256_sub_pd(_mm256_loadu_pd(q.add(8)), cc);
+                let (x, y, z) = soa(
+                    _mm256_mul_pd(da, da),
+                    _mm256_mul_pd(db, db),
+                    _mm256_mul_pd(dc, dc),
+                );
+                let s = _mm256_add_pd(_mm256_add_pd(x, y), z);
+                vb = _mm256_max_pd(vb, s);
+                let m = _mm256_movemask_pd(_mm256_cmp_pd::<_CMP_GT_OQ>(s, vt));
+                if m != 0 {
+                    for j in 0..4 {
+                        if m & (1 << j) != 0 {
+                            out.push(4 * b + j);
+                        }
+                    }
+                }
+            }
+            let mut lanes = [0.0f64; 4];
+            _mm256_storeu_pd(lanes.as_mut_ptr(), vb);
+            for l in lanes {
+                best = if l > best { l } else { best };
+            }
+        }
+        for i in 4 * blocks..n {
+            let d = [
+                flat[3 * i] - c[0],
+                flat[3 * i + 1] - c[1],
+                flat[3 * i + 2] - c[2],
+            ];
+            let s = (d[0] * d[0] + d[1] * d[1]) + d[2] * d[2];
+            if s > thr {
+                out.push(i);
+            }
+            best = if s > best { s } else { best };
+        }
+        best
+    }
+
+    /// The axis extremes of packed points: per axis the smallest and largest coordinate and
+    /// the first index holding each, and whether every coordinate is finite (a sum of all
+    /// values that is not finite is re-checked point by point, so an overflowing sum of
+    /// finite values is not an error).
+    ///
+    /// Blocks of eight points reduce to a per-lane minimum and maximum; each lane of the
+    /// running extremes remembers the first block that set it (strict comparisons), and at
+    /// the end the winning lanes' blocks are searched for the first point with the value.
+    ///
+    /// # Safety
+    /// The CPU must support AVX2.
+    #[target_feature(enable = "avx2")]
+    pub(super) unsafe fn scan(flat: &[f64]) -> Extremes {
+        let n = flat.len() / 3;
+        let blocks = n / 8;
+        let mut ex = Extremes {
+            lo: [f64::INFINITY; 3],
+            hi: [f64::NEG_INFINITY; 3],
+            lo_i: [0; 3],
+            hi_i: [0; 3],
+            finite: true,
+        };
+        let mut sum = 0.0f64;
+        if blocks > 0 {
+            // Lane k of vector v (a: x y z x, b: y z x y, c: z x y z) holds axis AXIS[v][k].
+            const AXIS: [[usize; 4]; 3] = [[0, 1, 2, 0], [1, 2, 0, 1], [2, 0, 1, 2]];
+            let mut lo = [[0.0f64; 4]; 3];
+            let mut hi = [[0.0f64; 4]; 3];
+            let mut lob = [[0.0f64; 4]; 3];
+            let mut hib = [[0.0f64; 4]; 3];
+            // SAFETY: every load reads 4 values inside `flat[24·b .. 24·b + 24]` for a block
+            // `b < n / 8`, so within the slice; stores go to local arrays of 4; the rest are
+            // register operations of AVX2.
+            unsafe {
+                let p = flat.as_ptr();
+                let mut vl = [_mm256_set1_pd(f64::INFINITY); 3];
+                let mut vh = [_mm256_set1_pd(f64::NEG_INFINITY); 3];
+                let mut bl = [_mm256_setzero_pd(); 3];
+                let mut bh = [_mm256_setzero_pd(); 3];
+                let mut fs = _mm256_setzero_pd();
+                let mut blk = _mm256_setzero_pd();
+                let one = _mm256_set1_pd(1.0);
+                for b in 0..blocks {
+                    let q = p.add(24 * b);
+                    for v in 0..3 {
+                        let u = _mm256_loadu_pd(q.add(4 * v));
+                        let w = _mm256_loadu_pd(q.add(12 + 4 * v));
+                        fs = _mm256_add_pd(fs, _mm256_add_pd(u, w));
+                        let mn = _mm256_min_pd(u, w);
+                        let mx = _mm256_max_pd(u, w);
+                        let lt = _mm256_cmp_pd::<_CMP_LT_OQ>(mn, vl[v]);
+                        let gt = _mm256_cmp_pd::<_CMP_GT_OQ>(mx, vh[v]);
+                        vl[v] = _mm256_blendv_pd(vl[v], mn, lt);
+                        vh[v] = _mm256_blendv_pd(vh[v], mx, gt);
+                        bl[v] = _mm256_blendv_pd(bl[v], blk, lt);
+                        bh[v] = _mm256_blendv_pd(bh[v], blk, gt);
+                    }
+                    blk = _mm256_add_pd(blk, one);
+                }
+                for v in 0..3 {
+                    _mm256_storeu_pd(lo[v].as_mut_ptr(), vl[v]);
+                    _mm256_storeu_pd(hi[v].as_mut_ptr(), vh[v]);
+                    _mm256_storeu_pd(lob[v].as_mut_ptr(), bl[v]);
+                    _mm256_storeu_pd(hib[v].as_mut_ptr(), bh[v]);
+                }
+                let mut f = [0.0f64; 4];
+                _mm256_storeu_pd(f.as_mut_ptr(), fs);
+                sum = (f[0] + f[1]) + (f[2] + f[3]);
+            }
+            // The first point of block `b` whose axis `k` coordinate is `x`.
+            let first = |b: f64, k: usize, x: f64| -> usize {
+                let b0 = 8usize.saturating_mul(b as usize).min(n);
+                (b0..(b0 + 8).min(n))
+                    .find(|&i| flat[3 * i + k] == x)
+                    .unwrap_or(b0)
+            };
+            // Per axis: the extreme over its four lanes, the earliest block among the lanes
+            // holding it (that block holds the first such point), searched once.
+            for k in 0..3 {
+                let (mut lx, mut lb) = (f64::INFINITY, f64::INFINITY);
+                let (mut hx, mut hb) = (f64::NEG_INFINITY, f64::INFINITY);
+                for v in 0..3 {
+                    for l in 0..4 {
+                        if AXIS[v][l] != k {
+                            continue;
+                        }
+                        let (x, b) = (lo[v][l], lob[v][l]);
+                        if x < lx || (x == lx && b < lb) {
+                            (lx, lb) = (x, b);
+                        }
+                        let (x, b) = (hi[v][l], hib[v][l]);
+                        if x > hx || (x == hx && b < hb) {
+                            (hx, hb) = (x, b);
+                        }
+                    }
+                }
+                ex.lo[k] = lx;
+                ex.hi[k] = hx;
+                ex.lo_i[k] = first(lb, k, lx);
+                ex.hi_i[k] = first(hb, k, hx);
+            }
+        }
+        for i in 8 * blocks..n {
+            for k in 0..3 {
+                let x = flat[3 * i + k];
+                sum += x;
+                if x < ex.lo[k] {
+                    ex.lo[k] = x;
+                    ex.lo_i[k] = i;
+                }
+                if x > ex.hi[k] {
+                    ex.hi[k] = x;
+                    ex.hi_i[k] = i;
+                }
+            }
+        }
+        ex.finite = sum.is_finite() || flat.iter().all(|x| x.is_finite());
+        ex
+    }
+
+    /// What [`scan`] finds.
+    pub(super) struct Extremes {
+        pub lo: [f64; 3],
+        pub hi: [f64; 3],
+        pub lo_i: [usize; 3],
+        pub hi_i: [usize; 3],
+        pub finite: bool,
+    }
 }
 
 /// Unit roundoff of the twin's precision.
@@ -875,26 +1186,16 @@ fn bound_from_max_d2_real(points: &[Vec3], c: Vec3, s: Real) -> f64 {
 }
 
 /// As [`collect_direct`], in search coordinates (the `f64` twin's extreme ranges).
-fn collect_search(
-    points: &[Vec3],
-    frame: &Frame,
-    c: P,
-    thr: f64,
-    out: &mut Vec<usize>,
-) -> (f64, usize) {
+fn collect_search(points: &[Vec3], frame: &Frame, c: P, thr: f64, out: &mut Vec<usize>) -> f64 {
     let mut best = 0.0f64;
-    let mut far = 0usize;
     for (i, p) in points.iter().enumerate() {
         let s = d2(frame.to_search(to_f64x3(*p)), c);
         if s > thr {
             out.push(i);
         }
-        if s > best {
-            best = s;
-            far = i;
-        }
+        best = if s > best { s } else { best };
     }
-    (best, far)
+    best
 }
 
 /// The exact minimum enclosing sphere (RTR4 §22.3.2; Welzl 1991, "Smallest enclosing disks
