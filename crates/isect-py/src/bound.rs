@@ -3,16 +3,21 @@
 //! in the `f64` twin; meshes are `f32` only. The Python layer (`python/isect/_bound.py`,
 //! `_mesh.py`) holds the result classes, defaults and docstrings.
 
-use numpy::npyffi::{NPY_ARRAY_ALIGNED, NPY_ARRAY_C_CONTIGUOUS, NPY_ARRAY_WRITEABLE};
+use isect::f64::bound::obb::ObbMethod;
+use isect::f64::bound::sphere::SphereMethod;
+use numpy::npyffi::{
+    NPY_ARRAY_ALIGNED, NPY_ARRAY_C_CONTIGUOUS, NPY_ARRAY_WRITEABLE, NPY_TYPES, PY_ARRAY_API,
+};
 use numpy::{
-    Element, IntoPyArray, PyArray, PyArrayDyn, PyArrayMethods, PyReadonlyArray2,
-    PyReadonlyArrayDyn, PyUntypedArrayMethods,
+    Element, IntoPyArray, PyArray, PyArrayDescrMethods, PyArrayDyn, PyArrayMethods,
+    PyReadonlyArray2, PyReadonlyArrayDyn, PyUntypedArrayMethods,
 };
 use pyo3::exceptions::{PyOSError, PyValueError};
 use pyo3::prelude::*;
-use pyo3::types::{PyDict, PyTuple};
+use pyo3::types::{PyString, PyTuple, PyType};
+use std::os::raw::c_int;
 use std::path::PathBuf;
-use std::sync::{Arc, RwLock};
+use std::sync::atomic::{AtomicPtr, Ordering};
 
 pyo3::create_exception!(
     isect,
@@ -30,8 +35,9 @@ type Any<'py> = Bound<'py, PyAny>;
 
 /// What the constructions need from the Python layer, registered once by `_bound.py` when it
 /// is imported ([`bound_register`]): the result classes (frozen dataclasses), the function
-/// that turns any other accepted argument into a point array, and the constructors of the
-/// result objects' pieces.
+/// that turns any other accepted argument into a point array, and the method names as
+/// interned strings (a name written in Python source is that same object, so dispatch is a
+/// pointer comparison).
 pub struct Registry {
     /// `isect.Aabb`.
     pub aabb: Py<PyAny>,
@@ -46,24 +52,28 @@ pub struct Registry {
     /// `_bound._as_points`: a mesh, a list, a non-contiguous array… → a C-contiguous,
     /// aligned `(N, 3)` float32/float64 array, or a `ValueError` naming `points`.
     pub as_points: Py<PyAny>,
-    /// `object.__new__`: makes an instance without running the frozen `__init__`.
-    new: Py<PyAny>,
-    /// `numpy.float32`, `numpy.float64`: the radius is a NumPy scalar of the dtype.
-    pub f32: Py<PyAny>,
-    /// See [`Registry::f32`].
-    pub f64: Py<PyAny>,
+    /// The sphere method names, interned, in `SphereMethod::ALL` order.
+    pub sphere_names: Vec<Py<PyString>>,
+    /// The OBB method names, interned, in `ObbMethod::ALL` order.
+    pub obb_names: Vec<Py<PyString>>,
 }
 
-static REGISTRY: RwLock<Option<Arc<Registry>>> = RwLock::new(None);
+/// The registry: set by [`bound_register`], never freed (a reload registers a new one and
+/// leaks the old, a few objects), so a shared reference to it lives for the whole program.
+static REGISTRY: AtomicPtr<Registry> = AtomicPtr::new(std::ptr::null_mut());
 
 /// The registry, or an error if `_bound.py` has not registered (it does at import).
-pub fn registry() -> PyResult<Arc<Registry>> {
-    let r = REGISTRY.read().unwrap_or_else(|e| e.into_inner());
-    r.clone().ok_or_else(|| {
-        pyo3::exceptions::PyRuntimeError::new_err(
+#[inline]
+pub fn registry() -> PyResult<&'static Registry> {
+    let p = REGISTRY.load(Ordering::Acquire);
+    if p.is_null() {
+        return Err(pyo3::exceptions::PyRuntimeError::new_err(
             "isect: the bounding-volume classes are not registered (import isect first)",
-        )
-    })
+        ));
+    }
+    // SAFETY: a non-null pointer was made by `Box::into_raw` in `bound_register` (published
+    // with Release) and is never freed, so it is valid and immutable for 'static.
+    Ok(unsafe { &*p })
 }
 
 /// Registers the result classes and `_as_points` (called by `_bound.py` at import; a reload
@@ -79,12 +89,7 @@ pub fn bound_register(
     obb: Py<PyAny>,
     as_points: Py<PyAny>,
 ) -> PyResult<()> {
-    let new = py
-        .import("builtins")?
-        .getattr("object")?
-        .getattr("__new__")?
-        .unbind();
-    let np = py.import("numpy")?;
+    let intern = |n: &str| PyString::intern(py, n).unbind();
     let reg = Registry {
         aabb,
         kdop,
@@ -92,32 +97,46 @@ pub fn bound_register(
         hull,
         obb,
         as_points,
-        new,
-        f32: np.getattr("float32")?.unbind(),
-        f64: np.getattr("float64")?.unbind(),
+        sphere_names: SphereMethod::ALL.iter().map(|m| intern(m.name())).collect(),
+        obb_names: ObbMethod::ALL.iter().map(|m| intern(m.name())).collect(),
     };
-    let mut w = REGISTRY.write().unwrap_or_else(|e| e.into_inner());
-    *w = Some(Arc::new(reg));
+    REGISTRY.store(Box::into_raw(Box::new(reg)), Ordering::Release);
     Ok(())
 }
 
 impl Registry {
     /// An instance of the frozen dataclass `cls` with these fields, made the way
-    /// `dataclasses` itself fills a frozen instance (`object.__setattr__`, here straight into
-    /// the instance dict), without the cost of its generated `__init__`. The caller gives
-    /// every field of the class.
+    /// `dataclasses` itself fills a frozen instance (`object.__new__`, then
+    /// `object.__setattr__`, which bypasses the frozen `__setattr__`), without the cost of
+    /// its generated `__init__`. The caller gives every field of the class.
     pub fn make<'py>(
         &self,
         py: Python<'py>,
         cls: &Py<PyAny>,
-        fields: &[(&Bound<'py, pyo3::types::PyString>, Any<'py>)],
+        fields: &[(&Bound<'py, PyString>, Any<'py>)],
     ) -> PyResult<Any<'py>> {
-        let obj = self.new.bind(py).call1((cls.bind(py),))?;
-        let dict = obj
-            .getattr(pyo3::intern!(py, "__dict__"))?
-            .downcast_into::<PyDict>()?;
+        let ty = cls.bind(py).downcast::<PyType>()?;
+        // SAFETY: `PyType_GenericNew` allocates an instance of the (heap, Python-defined)
+        // class through its `tp_alloc`, exactly what `object.__new__(cls)` does for a class
+        // without its own `__new__`; it ignores the (null) arguments. The result is a new
+        // reference or null with an exception set.
+        let obj = unsafe {
+            let o = pyo3::ffi::PyType_GenericNew(
+                ty.as_ptr().cast::<pyo3::ffi::PyTypeObject>(),
+                std::ptr::null_mut(),
+                std::ptr::null_mut(),
+            );
+            Bound::from_owned_ptr_or_err(py, o)?
+        };
         for (k, v) in fields {
-            dict.set_item(k, v)?;
+            // SAFETY: valid object, interned name and value; `PyObject_GenericSetAttr` is
+            // `object.__setattr__` (stores in the instance dict) and returns -1 with an
+            // exception set on failure.
+            let r =
+                unsafe { pyo3::ffi::PyObject_GenericSetAttr(obj.as_ptr(), k.as_ptr(), v.as_ptr()) };
+            if r != 0 {
+                return Err(PyErr::fetch(py));
+            }
         }
         Ok(obj)
     }
@@ -158,36 +177,132 @@ pub fn frozen<'py, T: Element + Copy + Default>(
 // The point argument
 // ---------------------------------------------------------------------------------------------
 
-/// The points of a construction: a borrowed C-contiguous, aligned float32 or float64 array.
+/// The points of a construction: a C-contiguous, aligned float32 or float64 array read in
+/// place.
 pub enum Points<'py> {
     /// float32 points (the `f32` twin).
-    F32(PyReadonlyArrayDyn<'py, f32>),
+    F32(View<'py, f32>),
     /// float64 points (the `f64` twin).
-    F64(PyReadonlyArrayDyn<'py, f64>),
+    F64(View<'py, f64>),
 }
 
-/// `x` borrowed as rows of values when it is a NumPy array of `T` that can be read in place
-/// (C-contiguous, aligned); `None` otherwise.
-fn in_place<'py, T: Element>(x: &Any<'py>) -> PyResult<Option<PyReadonlyArrayDyn<'py, T>>> {
-    let Ok(a) = x.downcast::<PyArrayDyn<T>>() else {
-        return Ok(None);
-    };
-    // SAFETY: reading the flags field of a valid array object.
-    let flags = unsafe { (*a.as_array_ptr()).flags };
-    let need = NPY_ARRAY_C_CONTIGUOUS | NPY_ARRAY_ALIGNED;
-    if flags & need != need || !(a.data() as usize).is_multiple_of(std::mem::align_of::<T>()) {
-        return Ok(None);
+/// A C-contiguous, aligned NumPy array of `T` with native byte order, read in place: its
+/// shape and data pointer, the array kept alive by `obj`. Arrays of at least
+/// `RELEASE_GIL_AT` points are also borrowed through rust-numpy (`guard`), since they are
+/// read with the GIL released; smaller ones are read while this thread holds the GIL
+/// throughout, as NumPy's own functions read their arguments.
+pub struct View<'py, T: Element> {
+    obj: Any<'py>,
+    guard: Option<PyReadonlyArrayDyn<'py, T>>,
+    data: *const T,
+    shape: Shape,
+}
+
+/// An array's shape: `(rows, 3)`, or any other (kept for the message).
+pub enum Shape {
+    /// `(rows, 3)`.
+    Rows(usize),
+    /// Any other shape.
+    Other(Vec<usize>),
+}
+
+impl<'py, T: Element> View<'py, T> {
+    /// The shape.
+    pub fn shape(&self) -> &Shape {
+        &self.shape
     }
-    a.try_readonly()
-        .map(Some)
-        .map_err(|e| PyValueError::new_err(format!("points: cannot be read ({e})")))
+
+    /// The values, row-major (`3·rows` of them; empty for another shape).
+    pub fn values(&self) -> &[T] {
+        let n = match self.shape {
+            Shape::Rows(r) => 3 * r,
+            Shape::Other(_) => 0,
+        };
+        if n == 0 {
+            return &[];
+        }
+        // SAFETY: `data` points at the `3·rows` elements of a C-contiguous, aligned array of
+        // `T` (checked when the view was made), which `obj` keeps alive for 'py. Small arrays
+        // are read with the GIL held for the whole borrow (no Python code runs meanwhile);
+        // large ones are also borrowed read-only through rust-numpy (`guard`).
+        unsafe { std::slice::from_raw_parts(self.data, n) }
+    }
+
+    /// Whether the array is read with the GIL released (it holds a rust-numpy borrow).
+    pub fn releases_gil(&self) -> bool {
+        self.guard.is_some()
+    }
+
+    /// The array object.
+    pub fn object(&self) -> &Any<'py> {
+        &self.obj
+    }
+}
+
+/// `x` as a [`View`] when it is a NumPy array of element type number `type_num` (native byte
+/// order) that can be read in place (C-contiguous, aligned); `None` otherwise.
+fn view<'py, T: Element>(
+    x: &Any<'py>,
+    type_num: c_int,
+    release_at: usize,
+) -> PyResult<Option<View<'py, T>>> {
+    let py = x.py();
+    // SAFETY: `PyArray_Check` takes any object; once it holds, `x` is an ndarray whose
+    // object struct (data, nd, dimensions, descr, flags) is laid out as `PyArrayObject`, and
+    // whose descr starts as `PyArray_Descr` (the fields read here are in NumPy 1 and 2).
+    unsafe {
+        if numpy::npyffi::PyArray_Check(py, x.as_ptr()) == 0 {
+            return Ok(None);
+        }
+        let a = x.as_ptr().cast::<numpy::npyffi::PyArrayObject>();
+        let d = (*a).descr;
+        if d.is_null() || (*d).type_num != type_num {
+            return Ok(None);
+        }
+        let native = match (*d).byteorder as u8 {
+            b'=' | b'|' => true,
+            b'<' => cfg!(target_endian = "little"),
+            b'>' => cfg!(target_endian = "big"),
+            _ => false,
+        };
+        let need = NPY_ARRAY_C_CONTIGUOUS | NPY_ARRAY_ALIGNED;
+        let data = (*a).data as *const T;
+        if !native
+            || (*a).flags & need != need
+            || !(data as usize).is_multiple_of(std::mem::align_of::<T>())
+        {
+            return Ok(None);
+        }
+        let nd = (*a).nd.max(0) as usize;
+        let dims = std::slice::from_raw_parts((*a).dimensions as *const isize, nd);
+        let shape = if nd == 2 && dims[1] == 3 && dims[0] >= 0 {
+            Shape::Rows(dims[0] as usize)
+        } else {
+            Shape::Other(dims.iter().map(|&d| d.max(0) as usize).collect())
+        };
+        let guard = match shape {
+            Shape::Rows(r) if r >= release_at => Some(
+                x.downcast::<PyArrayDyn<T>>()?
+                    .try_readonly()
+                    .map_err(|e| PyValueError::new_err(format!("points: cannot be read ({e})")))?,
+            ),
+            _ => None,
+        };
+        Ok(Some(View {
+            obj: x.clone(),
+            guard,
+            data,
+            shape,
+        }))
+    }
 }
 
 fn try_points<'py>(x: &Any<'py>) -> PyResult<Option<Points<'py>>> {
-    if let Some(a) = in_place::<f64>(x)? {
+    let at = crate::t64::bound::RELEASE_GIL_AT;
+    if let Some(a) = view::<f64>(x, NPY_TYPES::NPY_DOUBLE as c_int, at)? {
         return Ok(Some(Points::F64(a)));
     }
-    Ok(in_place::<f32>(x)?.map(Points::F32))
+    Ok(view::<f32>(x, NPY_TYPES::NPY_FLOAT as c_int, at)?.map(Points::F32))
 }
 
 /// The `points` argument of a construction: a float32/float64 NumPy array read in place
@@ -201,6 +316,24 @@ pub fn points<'py>(reg: &Registry, x: &Any<'py>) -> PyResult<Points<'py>> {
     try_points(&y)?.ok_or_else(|| {
         PyValueError::new_err("points: expected a C-contiguous (N, 3) float32 or float64 array")
     })
+}
+
+/// A NumPy scalar of `T`'s dtype holding `x` (the radius of a sphere).
+pub fn np_scalar<'py, T: Element>(py: Python<'py>, x: T) -> PyResult<Any<'py>> {
+    let descr = T::get_dtype(py);
+    let mut v = x;
+    // SAFETY: `PyArray_Scalar` copies one element of `descr`'s type from the pointer (a live
+    // local of type `T`, whose dtype `descr` is) into a new scalar object; it returns a new
+    // reference or null with an exception set. `descr` is kept alive by the binding above.
+    unsafe {
+        let o = PY_ARRAY_API.PyArray_Scalar(
+            py,
+            (&mut v as *mut T).cast(),
+            descr.as_dtype_ptr(),
+            std::ptr::null_mut(),
+        );
+        Bound::from_owned_ptr_or_err(py, o)
+    }
 }
 
 /// Runs `$body` with `$k` bound to the binding module of the points' precision and `$p` to
@@ -224,8 +357,8 @@ macro_rules! by_points {
 #[pyfunction]
 pub fn bound_aabb<'py>(py: Python<'py>, points: &Any<'py>) -> PyResult<Any<'py>> {
     let reg = registry()?;
-    by_points!(self::points(&reg, points)?, |k, p| k::bound::bound_aabb(
-        py, &reg, &p
+    by_points!(self::points(reg, points)?, |k, p| k::bound::bound_aabb(
+        py, reg, &p
     ))
 }
 
@@ -239,25 +372,49 @@ pub fn bound_kdop<'py>(
     k_arg: &Any<'py>,
 ) -> PyResult<Any<'py>> {
     let reg = registry()?;
-    let pts = self::points(&reg, points)?;
+    let pts = self::points(reg, points)?;
     if ![6, 14, 18, 26].contains(&k) {
         return Err(PyValueError::new_err(format!(
             "k: a k-DOP has K = 6, 14, 18 or 26 planes, got {}",
             k_arg.repr()?
         )));
     }
-    by_points!(pts, |kk, p| kk::bound::bound_kdop(py, &reg, &p, k as usize))
+    by_points!(pts, |kk, p| kk::bound::bound_kdop(py, reg, &p, k as usize))
 }
 
-/// The method name of a construction, or the `ValueError` naming `method`.
-fn method_name(method: &Any<'_>, valid: &[&str]) -> PyResult<String> {
-    if let Ok(s) = method.downcast::<pyo3::types::PyString>() {
-        return Ok(s.to_cow()?.into_owned());
+/// The index of `method` among `names` (interned): by identity first, then by value; an
+/// unknown name or a non-string raises the `ValueError` naming `method`.
+fn method_index(method: &Any<'_>, names: &[Py<PyString>], what: &str) -> PyResult<usize> {
+    if let Some(i) = names.iter().position(|n| n.as_ptr() == method.as_ptr()) {
+        return Ok(i);
+    }
+    let list = || {
+        names
+            .iter()
+            .map(|n| format!("{:?}", n.bind(method.py()).to_string_lossy()))
+            .collect::<Vec<_>>()
+    };
+    let Ok(s) = method.downcast::<PyString>() else {
+        return Err(PyValueError::new_err(format!(
+            "method: expected a method name (one of {}), got {}",
+            list()
+                .iter()
+                .map(|n| n.trim_matches('"'))
+                .collect::<Vec<_>>()
+                .join(", "),
+            method.repr()?
+        )));
+    };
+    let name = s.to_cow()?;
+    if let Some(i) = names
+        .iter()
+        .position(|n| n.bind(method.py()).to_cow().is_ok_and(|c| c == name))
+    {
+        return Ok(i);
     }
     Err(PyValueError::new_err(format!(
-        "method: expected a method name (one of {}), got {}",
-        valid.join(", "),
-        method.repr()?
+        "method: unknown {what} method {name:?}; expected one of {}",
+        list().join(", ")
     )))
 }
 
@@ -269,28 +426,26 @@ pub fn bound_sphere<'py>(
     method: &Any<'py>,
 ) -> PyResult<Any<'py>> {
     let reg = registry()?;
-    let pts = self::points(&reg, points)?;
-    let names = isect::f64::bound::sphere::SphereMethod::ALL.map(|m| m.name());
-    let name = method_name(method, &names)?;
-    by_points!(pts, |k, p| k::bound::bound_sphere(py, &reg, &p, &name))
+    let pts = self::points(reg, points)?;
+    let m = method_index(method, &reg.sphere_names, "bounding-sphere")?;
+    by_points!(pts, |k, p| k::bound::bound_sphere(py, reg, &p, m))
 }
 
 /// An oriented bounding box of points (see `isect.obb`): an `isect.Obb`.
 #[pyfunction]
 pub fn bound_obb<'py>(py: Python<'py>, points: &Any<'py>, method: &Any<'py>) -> PyResult<Any<'py>> {
     let reg = registry()?;
-    let pts = self::points(&reg, points)?;
-    let names = isect::f64::bound::obb::ObbMethod::ALL.map(|m| m.name());
-    let name = method_name(method, &names)?;
-    by_points!(pts, |k, p| k::bound::bound_obb(py, &reg, &p, &name))
+    let pts = self::points(reg, points)?;
+    let m = method_index(method, &reg.obb_names, "OBB")?;
+    by_points!(pts, |k, p| k::bound::bound_obb(py, reg, &p, m))
 }
 
 /// The convex hull of points (see `isect.convex_hull`): an `isect.Hull`.
 #[pyfunction]
 pub fn bound_hull<'py>(py: Python<'py>, points: &Any<'py>) -> PyResult<Any<'py>> {
     let reg = registry()?;
-    by_points!(self::points(&reg, points)?, |k, p| k::bound::bound_hull(
-        py, &reg, &p
+    by_points!(self::points(reg, points)?, |k, p| k::bound::bound_hull(
+        py, reg, &p
     ))
 }
 

@@ -642,3 +642,54 @@ def test_docstrings():
         assert f"'{name}'" in (isect.bounding_sphere.__doc__ or "")
     for name in isect.OBB_METHODS:
         assert f"'{name}'" in (isect.obb.__doc__ or "")
+
+
+def test_in_place_fast_path_edges():
+    """The native layer reads C-contiguous aligned float32/float64 (N, 3) arrays in place and
+    sends everything else through the conversions: each edge gives the contiguous answer or
+    the documented ValueError naming the argument."""
+    rng = np.random.default_rng(7)
+    p = rng.normal(size=(50, 3))
+    want = isect.bounding_sphere(p, "welzl")
+    # A method name equal to, but not the same object as, the interned literal.
+    name = "".join(["wel", "zl"])
+    s = isect.bounding_sphere(p, name)
+    assert s.method == "welzl" and s.radius == want.radius
+    assert np.array_equal(isect.obb(p, "".join(["di", "to14"])).half, isect.obb(p, "dito14").half)
+    # Read-only, subclass and float32 arrays are read in place.
+    r = p.copy()
+    r.flags.writeable = False
+    assert isect.bounding_sphere(r, "welzl").radius == want.radius
+    assert isect.bounding_sphere(np.asmatrix(p), "welzl").radius == want.radius
+    s32 = isect.bounding_sphere(p.astype(np.float32), "welzl")
+    assert s32.center.dtype == np.float32 and isinstance(s32.radius, np.float32)
+    # Non-native byte order is never read as native: the same answer or a ValueError.
+    try:
+        b = isect.bounding_sphere(p.astype(">f8"), "welzl")
+    except ValueError as e:
+        assert "points" in str(e)
+    else:
+        assert b.radius == want.radius
+    # Misaligned and strided views are copied, then give the same sphere.
+    buf = np.zeros(p.size * 8 + 1, dtype=np.uint8)
+    mis = np.frombuffer(buf.data, dtype=np.float64, count=p.size, offset=1).reshape(-1, 3)
+    mis[...] = p
+    assert not mis.flags.aligned
+    assert isect.bounding_sphere(mis, "welzl").radius == want.radius
+    wide = np.zeros((50, 6))
+    wide[:, ::2] = p
+    assert isect.bounding_sphere(wide[:, ::2], "welzl").radius == want.radius
+    assert isect.bounding_sphere(np.asfortranarray(p), "welzl").radius == want.radius
+    # Wrong shapes and empty sets: ValueError naming points.
+    for bad in (p.reshape(2, 25, 3), p.reshape(-1), p[:, :2].copy(), np.zeros((0, 3))):
+        with pytest.raises(ValueError, match="points"):
+            isect.bounding_sphere(bad)
+        with pytest.raises(ValueError, match="points"):
+            isect.aabb(bad)
+    q = p.copy()
+    q[17, 1] = np.nan
+    with pytest.raises(ValueError, match="points: row 17 is not finite"):
+        isect.bounding_sphere(q, "welzl")
+    # Large inputs (GIL released, borrowed through rust-numpy) give the same answer as a copy.
+    big = rng.normal(size=(5000, 3))
+    assert isect.bounding_sphere(big, "welzl").radius == isect.bounding_sphere(big.copy(), "welzl").radius

@@ -20,9 +20,9 @@ use super::m::geom::{Aabb, Kdop, Obb, Plane, Sphere};
 use super::m::Vec3;
 use super::{Obj, T};
 use crate::arrays::{input, value_error};
-use crate::bound::{frozen, Registry};
+use crate::bound::{frozen, np_scalar, Registry, Shape, View};
 use isect::BoundError;
-use numpy::{PyReadonlyArrayDyn, PyUntypedArrayMethods};
+use numpy::PyUntypedArrayMethods;
 use pyo3::intern;
 use pyo3::prelude::*;
 use pyo3::types::PyTuple;
@@ -70,28 +70,29 @@ fn with_vectors<R>(data: &[T], f: impl FnOnce(&[Vec3]) -> R) -> R {
 }
 
 /// Runs a construction over the `(N, 3)` array `points`: checks the shape and that there is
-/// at least one point, then bounds them (with the GIL released for large inputs).
+/// at least one point, then bounds them (with the GIL released for large inputs, which the
+/// view holds a rust-numpy borrow for).
 fn build<R: Send>(
     py: Python<'_>,
-    points: &PyReadonlyArrayDyn<'_, T>,
+    points: &View<'_, T>,
     f: impl FnOnce(&[Vec3]) -> Result<R, BoundError> + Send,
 ) -> PyResult<R> {
-    let shape = points.shape();
-    if shape.len() != 2 || shape[1] != 3 {
-        return Err(value_error(format!(
-            "points: expected an (N, 3) array of points, got shape {shape:?}"
-        )));
-    }
-    if shape[0] == 0 {
+    let rows = match points.shape() {
+        Shape::Rows(r) => *r,
+        Shape::Other(shape) => {
+            return Err(value_error(format!(
+                "points: expected an (N, 3) array of points, got shape {shape:?}"
+            )))
+        }
+    };
+    if rows == 0 {
         return Err(value_error(
             "points: no points (N = 0); a bounding volume needs at least one".into(),
         ));
     }
-    let data = points
-        .as_slice()
-        .map_err(|_| value_error("points: array must be C-contiguous".into()))?;
+    let data = points.values();
     let run = || with_vectors(data, |p| f(p).map_err(|e| bound_error(e, p)));
-    if shape[0] >= RELEASE_GIL_AT {
+    if points.releases_gil() {
         py.allow_threads(run)
     } else {
         run()
@@ -103,22 +104,8 @@ fn v3<'py>(py: Python<'py>, v: Vec3) -> Any<'py> {
     frozen(py, &[3], &v.to_array())
 }
 
-/// The radius as a NumPy scalar of the dtype.
-fn scalar<'py>(py: Python<'py>, reg: &Registry, x: T) -> PyResult<Any<'py>> {
-    let ty = if std::mem::size_of::<T>() == 4 {
-        &reg.f32
-    } else {
-        &reg.f64
-    };
-    ty.bind(py).call1((x as f64,))
-}
-
 /// `points (N, 3)` → `isect.Aabb(min, max)`.
-pub fn bound_aabb<'py>(
-    py: Python<'py>,
-    reg: &Registry,
-    points: &PyReadonlyArrayDyn<'py, T>,
-) -> Obj<'py> {
+pub fn bound_aabb<'py>(py: Python<'py>, reg: &Registry, points: &View<'py, T>) -> Obj<'py> {
     let b = build(py, points, aabb_of)?;
     reg.make(
         py,
@@ -153,7 +140,7 @@ fn kdop_object<'py, const N: usize>(
 pub fn bound_kdop<'py>(
     py: Python<'py>,
     reg: &Registry,
-    points: &PyReadonlyArrayDyn<'py, T>,
+    points: &View<'py, T>,
     k: usize,
 ) -> Obj<'py> {
     match k {
@@ -175,48 +162,47 @@ fn names<I: IntoIterator<Item = &'static str>>(all: I) -> String {
         .join(", ")
 }
 
-/// `points (N, 3)`, a method name → `isect.Sphere(center, radius, method)`.
+/// `points (N, 3)`, the index of a method in `SphereMethod::ALL` → `isect.Sphere(center,
+/// radius, method)`.
 pub fn bound_sphere<'py>(
     py: Python<'py>,
     reg: &Registry,
-    points: &PyReadonlyArrayDyn<'py, T>,
-    method: &str,
+    points: &View<'py, T>,
+    method: usize,
 ) -> Obj<'py> {
-    let m = SphereMethod::from_name(method).ok_or_else(|| {
-        value_error(format!(
-            "method: unknown bounding-sphere method {method:?}; expected one of {}",
+    let (Some(&m), Some(name)) = (SphereMethod::ALL.get(method), reg.sphere_names.get(method))
+    else {
+        return Err(value_error(format!(
+            "method: unknown bounding-sphere method; expected one of {}",
             names(SphereMethod::ALL.map(SphereMethod::name))
-        ))
-    })?;
+        )));
+    };
     let s = build(py, points, |p| sphere_of(p, m))?;
     reg.make(
         py,
         &reg.sphere,
         &[
             (intern!(py, "center"), v3(py, s.center)),
-            (intern!(py, "radius"), scalar(py, reg, s.radius)?),
-            (
-                intern!(py, "method"),
-                m.name().into_pyobject(py)?.into_any(),
-            ),
+            (intern!(py, "radius"), np_scalar::<T>(py, s.radius)?),
+            (intern!(py, "method"), name.bind(py).clone().into_any()),
         ],
     )
 }
 
-/// `points (N, 3)`, a method name → `isect.Obb(center, axes, half, method)`, `axes[k]` the
-/// k-th axis.
+/// `points (N, 3)`, the index of a method in `ObbMethod::ALL` → `isect.Obb(center, axes,
+/// half, method)`, `axes[k]` the k-th axis.
 pub fn bound_obb<'py>(
     py: Python<'py>,
     reg: &Registry,
-    points: &PyReadonlyArrayDyn<'py, T>,
-    method: &str,
+    points: &View<'py, T>,
+    method: usize,
 ) -> Obj<'py> {
-    let m = ObbMethod::from_name(method).ok_or_else(|| {
-        value_error(format!(
-            "method: unknown OBB method {method:?}; expected one of {}",
+    let (Some(&m), Some(name)) = (ObbMethod::ALL.get(method), reg.obb_names.get(method)) else {
+        return Err(value_error(format!(
+            "method: unknown OBB method; expected one of {}",
             names(ObbMethod::ALL.map(ObbMethod::name))
-        ))
-    })?;
+        )));
+    };
     let b = build(py, points, |p| obb_of(p, m))?;
     let axes: Vec<T> = b.axes.iter().flat_map(|a| a.to_array()).collect();
     reg.make(
@@ -226,21 +212,14 @@ pub fn bound_obb<'py>(
             (intern!(py, "center"), v3(py, b.center)),
             (intern!(py, "axes"), frozen(py, &[3, 3], &axes)),
             (intern!(py, "half"), v3(py, b.half)),
-            (
-                intern!(py, "method"),
-                m.name().into_pyobject(py)?.into_any(),
-            ),
+            (intern!(py, "method"), name.bind(py).clone().into_any()),
         ],
     )
 }
 
 /// `points (N, 3)` → `isect.Hull(dim, vertices (M, 3), faces (F, 3) u32, planes (P, 4),
 /// input_index (M,) u32)`, each plane as `(nx, ny, nz, d)`.
-pub fn bound_hull<'py>(
-    py: Python<'py>,
-    reg: &Registry,
-    points: &PyReadonlyArrayDyn<'py, T>,
-) -> Obj<'py> {
+pub fn bound_hull<'py>(py: Python<'py>, reg: &Registry, points: &View<'py, T>) -> Obj<'py> {
     let h = build(py, points, quickhull)?;
     let planes: Vec<T> = h
         .planes

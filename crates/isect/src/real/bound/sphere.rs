@@ -324,17 +324,16 @@ pub fn aabb_centred(points: &[Vec3]) -> Result<Sphere, BoundError> {
     let sc = scan(points)?;
     let center = to_real(sc.center())?;
     let c = to_f64x3(center);
-    let mut bound = 0.0f64;
-    for k in 0..8 {
-        let corner = core::array::from_fn(|j| {
-            if k & (1 << j) != 0 {
-                sc.hi[j]
-            } else {
-                sc.lo[j]
-            }
-        });
-        bound = bound.max(dist_up(corner, c));
-    }
+    // The corner farthest from the centre takes, on each axis, the end farther from it; its
+    // distance bounds every corner's (and `dist_up` is monotone in the differences).
+    let corner = core::array::from_fn(|j| {
+        if sc.hi[j] - c[j] >= c[j] - sc.lo[j] {
+            sc.hi[j]
+        } else {
+            sc.lo[j]
+        }
+    });
+    let bound = dist_up(corner, c);
     Ok(Sphere {
         center,
         radius: radius_real(bound, 0.0)?,
@@ -1045,7 +1044,8 @@ mod x86 {
     #[target_feature(enable = "avx2")]
     pub(super) unsafe fn scan(flat: &[f64]) -> Extremes {
         let n = flat.len() / 3;
-        let blocks = n / 8;
+        // Below two blocks the plain loop of the tail is cheaper than the lane bookkeeping.
+        let blocks = if n >= 16 { n / 8 } else { 0 };
         let mut ex = Extremes {
             lo: [f64::INFINITY; 3],
             hi: [f64::NEG_INFINITY; 3],
