@@ -461,6 +461,77 @@ pub fn bound_measures<'py>(
     crate::t64::bound::bound_measures(py, kind, args)
 }
 
+/// The body of a result object whose fields are all float64 arrays (aabb, sphere, obb,
+/// kdop), rebuilt and validated as [`bound_measures`] does; `None` for any other (a hull, a
+/// float32 volume, a field of another type), which the Python layer then widens and passes to
+/// [`bound_measures`].
+fn body_of(bv: &Any<'_>) -> PyResult<Option<crate::t64::bound::Body>> {
+    let py = bv.py();
+    let Ok(kind) = bv.getattr(pyo3::intern!(py, "_kind")) else {
+        return Ok(None);
+    };
+    let Ok(kind) = kind.downcast_into::<PyString>() else {
+        return Ok(None);
+    };
+    let kind = kind.to_cow()?;
+    let fields: &[&str] = match &*kind {
+        "aabb" | "kdop" => &["min", "max"],
+        "obb" => &["center", "axes", "half"],
+        "sphere" => &["center"],
+        _ => return Ok(None),
+    };
+    let mut items: Vec<Any<'_>> = Vec::with_capacity(3);
+    for f in fields {
+        let Ok(x) = bv.getattr(*f) else {
+            return Ok(None);
+        };
+        if x.downcast::<PyArrayDyn<f64>>().is_err() {
+            return Ok(None);
+        }
+        items.push(x);
+    }
+    if &*kind == "sphere" {
+        let Ok(r) = bv
+            .getattr(pyo3::intern!(py, "radius"))
+            .and_then(|r| r.extract::<f64>())
+        else {
+            return Ok(None);
+        };
+        items.push(PyArray::from_slice(py, &[r]).into_any());
+    }
+    let args = PyTuple::new(py, items)?;
+    crate::t64::bound::body(&kind, &args).map(Some)
+}
+
+/// `(volume, area, mean_width)` of a result object (see [`body_of`]), or `None` when the
+/// Python layer must take the general path.
+#[pyfunction]
+pub fn bound_measures_of<'py>(py: Python<'py>, bv: &Any<'py>) -> PyResult<Option<Any<'py>>> {
+    let Some(b) = body_of(bv)? else {
+        return Ok(None);
+    };
+    let m = b.measure();
+    let (v, a, w) = (m.volume(), m.area(), m.mean_width());
+    Ok(Some(PyTuple::new(py, [v, a, w])?.into_any()))
+}
+
+/// `(point, ray, plane)` of two result objects (see [`body_of`]), or `None` when the Python
+/// layer must take the general path.
+#[pyfunction]
+pub fn bound_hit_probability_of<'py>(
+    py: Python<'py>,
+    inner: &Any<'py>,
+    outer: &Any<'py>,
+) -> PyResult<Option<Any<'py>>> {
+    let (Some(a), Some(b)) = (body_of(inner)?, body_of(outer)?) else {
+        return Ok(None);
+    };
+    let h = isect::f64::bound::measure::relative_hit_probability(a.measure(), b.measure());
+    Ok(Some(
+        PyTuple::new(py, [h.point, h.ray, h.plane])?.into_any(),
+    ))
+}
+
 /// `(point, ray, plane)` relative hit probabilities, in the `f64` twin like
 /// [`bound_measures`].
 #[pyfunction]
@@ -579,6 +650,8 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(bound_hull, m)?)?;
     m.add_function(wrap_pyfunction!(bound_measures, m)?)?;
     m.add_function(wrap_pyfunction!(bound_hit_probability, m)?)?;
+    m.add_function(wrap_pyfunction!(bound_measures_of, m)?)?;
+    m.add_function(wrap_pyfunction!(bound_hit_probability_of, m)?)?;
     m.add_function(wrap_pyfunction!(load_mesh, m)?)?;
     m.add_function(wrap_pyfunction!(mesh_check, m)?)?;
     m.add("MeshFileError", m.py().get_type::<MeshFileError>())?;

@@ -660,7 +660,10 @@ def test_in_place_fast_path_edges():
     r = p.copy()
     r.flags.writeable = False
     assert isect.bounding_sphere(r, "welzl").radius == want.radius
-    assert isect.bounding_sphere(np.asmatrix(p), "welzl").radius == want.radius
+    class Sub(np.ndarray):
+        pass
+
+    assert isect.bounding_sphere(p.view(Sub), "welzl").radius == want.radius
     s32 = isect.bounding_sphere(p.astype(np.float32), "welzl")
     assert s32.center.dtype == np.float32 and isinstance(s32.radius, np.float32)
     # Non-native byte order is never read as native: the same answer or a ValueError.
@@ -690,6 +693,17 @@ def test_in_place_fast_path_edges():
     q[17, 1] = np.nan
     with pytest.raises(ValueError, match="points: row 17 is not finite"):
         isect.bounding_sphere(q, "welzl")
+    # Measures of float64 volumes (read natively) and float32 ones (widened in Python) agree.
+    for bv64, bv32 in ((isect.aabb(p), isect.aabb(p.astype(np.float32))),
+                       (isect.bounding_sphere(p), isect.bounding_sphere(p.astype(np.float32))),
+                       (isect.obb(p), isect.obb(p.astype(np.float32))),
+                       (isect.kdop(p, 26), isect.kdop(p.astype(np.float32), 26))):
+        for m in ("volume", "area", "mean_width"):
+            a, b = getattr(bv64, m), getattr(bv32, m)
+            assert type(a) is float and type(b) is float
+            assert abs(a - b) <= 1e-5 * abs(a), (type(bv64).__name__, m, a, b)
+        h = isect.hit_probability(bv64, bv64)
+        assert isinstance(h, isect.HitProbability) and abs(h.point - 1) < 1e-12
     # Large inputs (GIL released, borrowed through rust-numpy) give the same answer as a copy.
     big = rng.normal(size=(5000, 3))
     assert isect.bounding_sphere(big, "welzl").radius == isect.bounding_sphere(big.copy(), "welzl").radius

@@ -100,6 +100,10 @@ class BoundingVolume:
         raise NotImplementedError
 
     def _measures(self) -> Tuple[float, float, float]:
+        # float64 aabb/sphere/obb/kdop: read natively; the rest widened here first.
+        r = _isect.bound_measures_of(self)
+        if r is not None:
+            return r
         v, a, w = _isect.bound_measures(*_widen(self))
         return float(v), float(a), float(w)
 
@@ -412,6 +416,9 @@ def _widen(bv: BoundingVolume) -> Tuple[str, Tuple[Any, ...]]:
 
 def hit_probability(inner: BV, outer: BV) -> HitProbability:
     a, b = _bv(inner, "inner"), _bv(outer, "outer")
+    r = _isect.bound_hit_probability_of(a, b)
+    if r is not None:
+        return HitProbability(*r)
     point, ray, plane = _isect.bound_hit_probability(*_widen(a), *_widen(b))
     return HitProbability(float(point), float(ray), float(plane))
 
