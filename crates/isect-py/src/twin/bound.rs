@@ -4,7 +4,8 @@
 //! `src/bound.rs` hands over the borrowed `points` array (read in place; a mesh's referenced
 //! vertices already picked out by the Python layer), and the constructions here return the
 //! finished frozen result objects (`isect.Sphere`, …) with read-only arrays, so a call costs
-//! one pass of the library over the points plus a fixed ~1 µs. The library's errors
+//! one pass of the library over the points plus a fixed cost of a few tenths of a µs (the
+//! array read in place, the result object and its small arrays). The library's errors
 //! (`BoundError`) become a `ValueError` that names `points`. Inputs of at least
 //! [`RELEASE_GIL_AT`] points are bounded with the GIL released.
 

@@ -1204,10 +1204,14 @@ fn collect_search(points: &[Vec3], frame: &Frame, c: P, thr: f64, out: &mut Vec<
 ///
 /// The six axis-extreme points are fitted first, then a stride sample of about 1024 points,
 /// then the whole set: each pass over the points collects those outside the current ball,
-/// and Welzl's move-to-front recursion refits the support together with them, in a random
-/// order drawn from a fixed seed (so results are reproducible), until no point lies outside.
-/// Each refit grows the ball strictly, so this ends; in practice after two passes over all
-/// points (expected linear time; a cap of 64 refits guards against rounding-level creep). The ball through 2–4 support points is built incrementally
+/// and Gärtner's pivoting refits the support together with them (the farthest outside point
+/// joins the support, refitted by Welzl's move-to-front recursion over at most five points,
+/// until none is outside; deterministic, so results are reproducible), until no point lies
+/// outside. Each refit grows the ball strictly, so this ends; in practice after two passes
+/// over all points (expected linear time; a cap of 64 refits guards against rounding-level
+/// creep). In the `f64` twin on x86-64 with AVX2 the scan and the passes take four points
+/// per vector step, computing the same values as the scalar passes. The ball through 2–4
+/// support points is built incrementally
 /// (Gram–Schmidt on the boundary points, in `f64`, relative to the data's centre and scaled to
 /// unit extent), which stays accurate on cospherical, coplanar, collinear and duplicate
 /// points: a point numerically in the affine hull of the boundary never becomes a boundary
