@@ -275,7 +275,10 @@ aabb.__doc__ = _doc(
 
 
 def kdop(points: Any, k: int = 14) -> Kdop:
-    kk = int(k) if isinstance(k, (int, np.integer)) and not isinstance(k, bool) and -1 < k < 64 else -1
+    if type(k) is int:  # the common case, without the isinstance chain
+        kk = k if -1 < k < 64 else -1
+    else:
+        kk = int(k) if isinstance(k, (int, np.integer)) and not isinstance(k, bool) and -1 < k < 64 else -1
     return _isect.bound_kdop(points, kk, k)
 
 
