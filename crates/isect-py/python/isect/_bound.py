@@ -100,6 +100,10 @@ class BoundingVolume:
         raise NotImplementedError
 
     def _measures(self) -> Tuple[float, float, float]:
+        # float64 aabb/sphere/obb/kdop: read natively; the rest widened here first.
+        r = _isect.bound_measures_of(self)
+        if r is not None:
+            return r
         v, a, w = _isect.bound_measures(*_widen(self))
         return float(v), float(a), float(w)
 
@@ -271,7 +275,10 @@ aabb.__doc__ = _doc(
 
 
 def kdop(points: Any, k: int = 14) -> Kdop:
-    kk = int(k) if isinstance(k, (int, np.integer)) and not isinstance(k, bool) and -1 < k < 64 else -1
+    if type(k) is int:  # the common case, without the isinstance chain
+        kk = k if -1 < k < 64 else -1
+    else:
+        kk = int(k) if isinstance(k, (int, np.integer)) and not isinstance(k, bool) and -1 < k < 64 else -1
     return _isect.bound_kdop(points, kk, k)
 
 
@@ -412,6 +419,9 @@ def _widen(bv: BoundingVolume) -> Tuple[str, Tuple[Any, ...]]:
 
 def hit_probability(inner: BV, outer: BV) -> HitProbability:
     a, b = _bv(inner, "inner"), _bv(outer, "outer")
+    r = _isect.bound_hit_probability_of(a, b)
+    if r is not None:
+        return HitProbability(*r)
     point, ray, plane = _isect.bound_hit_probability(*_widen(a), *_widen(b))
     return HitProbability(float(point), float(ray), float(plane))
 
