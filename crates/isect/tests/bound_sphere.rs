@@ -541,6 +541,63 @@ macro_rules! twin_tests {
 twin_tests!(t32, f32);
 twin_tests!(t64, f64);
 
+/// The `f64` twin's vector passes (AVX2, where present) and its scalar passes (what a CPU
+/// without AVX2 runs) give the same spheres, bit for bit, on every method, on random sets of
+/// many sizes (blocks and remainders), with ties, and on the shared meshes.
+#[test]
+fn f64_scalar_passes_match_vector_passes() {
+    use isect::f64::bound::sphere::{bounding_sphere, with_scalar_passes, SphereMethod};
+    use isect::f64::Vec3;
+    let mut sets: Vec<Vec<Vec3>> = Vec::new();
+    let mut seed = 0x5eed_u64;
+    let mut next = || {
+        seed = seed
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        ((seed >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0
+    };
+    for n in [
+        1usize, 2, 3, 4, 5, 7, 8, 9, 15, 16, 17, 31, 33, 64, 65, 127, 1000, 4099,
+    ] {
+        sets.push((0..n).map(|_| Vec3::new(next(), next(), next())).collect());
+        // Ties: coordinates on a coarse grid.
+        sets.push(
+            (0..n)
+                .map(|_| {
+                    Vec3::new(
+                        (next() * 2.0).round(),
+                        (next() * 2.0).round(),
+                        (next() * 2.0).round(),
+                    )
+                })
+                .collect(),
+        );
+    }
+    if let Some(dir) = mesh_files::mesh_dir("f64_scalar_passes_match_vector_passes") {
+        for mesh in mesh_files::load_all(&dir) {
+            sets.push(
+                mesh.referenced()
+                    .iter()
+                    .map(|p| Vec3::new(p[0] as f64, p[1] as f64, p[2] as f64))
+                    .collect(),
+            );
+        }
+    }
+    for ps in &sets {
+        for m in SphereMethod::ALL {
+            let vector = bounding_sphere(ps, m);
+            let scalar = with_scalar_passes(|| bounding_sphere(ps, m));
+            assert_eq!(
+                format!("{vector:?}"),
+                format!("{scalar:?}"),
+                "{} on {} points",
+                m.name(),
+                ps.len()
+            );
+        }
+    }
+}
+
 #[test]
 fn mesh_reader_handles_every_format() {
     let Some(dir) = mesh_files::mesh_dir("mesh_reader_handles_every_format") else {

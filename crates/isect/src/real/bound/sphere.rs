@@ -939,11 +939,32 @@ fn packed_f64(points: &[Vec3]) -> Option<&[f64]> {
     }
 }
 
-/// Whether the vector passes may run (AVX2 detected once and cached by the batch module).
+/// Whether the vector passes may run (AVX2 detected once and cached by the batch module, and
+/// not turned off on this thread by [`with_scalar_passes`]).
 #[cfg(target_arch = "x86_64")]
 #[inline(always)]
 fn simd_ok() -> bool {
-    super::super::batch::Backend::Avx2.is_available()
+    super::super::batch::Backend::Avx2.is_available() && !SCALAR_ONLY.with(|c| c.get())
+}
+
+std::thread_local! {
+    /// Set by [`with_scalar_passes`] for the calls it makes on this thread.
+    static SCALAR_ONLY: core::cell::Cell<bool> = const { core::cell::Cell::new(false) };
+}
+
+/// Runs `f` with this module's vector passes turned off on the calling thread, so that the
+/// scalar passes a CPU without AVX2 runs are also run (and compared) where AVX2 is present.
+/// For tests; the answers are the same either way, bit for bit.
+#[doc(hidden)]
+pub fn with_scalar_passes<R>(f: impl FnOnce() -> R) -> R {
+    struct Reset(bool);
+    impl Drop for Reset {
+        fn drop(&mut self) {
+            SCALAR_ONLY.with(|c| c.set(self.0));
+        }
+    }
+    let _reset = Reset(SCALAR_ONLY.with(|c| c.replace(true)));
+    f()
 }
 
 /// The `f64` twin's passes over packed points with AVX: four points per step, transposed to
