@@ -10,8 +10,14 @@ mod common_mesh;
 use std::hint::black_box;
 use std::time::Duration;
 
-const MESHES: [(&str, &str); 10] = [
+const MESHES: [(&str, &str); 16] = [
     ("suzanne", "suzanne.obj"),
+    ("woody", "woody.obj"),
+    ("beetle", "beetle.obj"),
+    ("cow", "cow.obj"),
+    ("spot", "spot.obj"),
+    ("homer", "homer.obj"),
+    ("rocker-arm", "rocker-arm.obj"),
     ("fandisk", "fandisk.obj"),
     ("cheburashka", "cheburashka.obj"),
     ("beast", "beast.obj"),
@@ -23,16 +29,35 @@ const MESHES: [(&str, &str); 10] = [
     ("teapot", "teapot.obj"),
 ];
 
-/// Runs `f` for about `budget` of CPU time (at least 3 runs) and returns CPU ms per run.
+/// Runs `f` for about `budget` of CPU time and returns CPU ms per run: the least mean over
+/// batches of about a tenth of the budget each (at least 3 runs per batch), so that time taken
+/// by other processes on a shared machine inflates fewer rows.
+///
+/// With `HULL_RUNS=n`, exactly `n` runs instead (for `perf stat` counts per call).
 fn time_ms<T>(budget: Duration, mut f: impl FnMut() -> T) -> f64 {
     black_box(f());
-    let start = cpu_time::ProcessTime::now();
-    let mut runs = 0u32;
-    while runs < 3 || start.elapsed() < budget {
-        black_box(f());
-        runs += 1;
+    if let Some(n) = std::env::var("HULL_RUNS")
+        .ok()
+        .and_then(|v| v.parse::<u32>().ok())
+    {
+        let t = cpu_time::ProcessTime::now();
+        for _ in 0..n {
+            black_box(f());
+        }
+        return t.elapsed().as_secs_f64() * 1e3 / n.max(1) as f64;
     }
-    start.elapsed().as_secs_f64() * 1e3 / runs as f64
+    let start = cpu_time::ProcessTime::now();
+    let mut best = f64::INFINITY;
+    while start.elapsed() < budget || best == f64::INFINITY {
+        let t = cpu_time::ProcessTime::now();
+        let mut runs = 0u32;
+        while runs < 3 || t.elapsed() < budget / 10 {
+            black_box(f());
+            runs += 1;
+        }
+        best = best.min(t.elapsed().as_secs_f64() * 1e3 / runs as f64);
+    }
+    best
 }
 
 /// Synthetic worst cases for the exact fallback: a cube's surface on a 100×100 grid per face
@@ -108,7 +133,12 @@ fn wanted(label: &str) -> bool {
 }
 
 fn main() {
-    let budget = Duration::from_millis(1500);
+    // `HULL_BUDGET_MS` sets the CPU time per row (default 1500 ms).
+    let ms = std::env::var("HULL_BUDGET_MS")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(1500);
+    let budget = Duration::from_millis(ms);
     synthetic(budget);
     if common_mesh::mesh_dir().is_none() {
         return;
