@@ -471,23 +471,24 @@ fn orient_int(a: [f64; 3], b: [f64; 3], c: [f64; 3], d: [f64; 3]) -> Option<i8> 
     let mut m = [0i64; 12];
     let mut e = [0i32; 12];
     let (mut lo, mut hi) = (i32::MAX, i32::MIN);
+    // Written without data-dependent branches (selects only): this runs for every point
+    // exactly on a hull plane.
     for k in 0..12 {
         let bits = xs[k].to_bits();
         let be = ((bits >> 52) & 0x7ff) as i32;
         let frac = (bits & ((1u64 << 52) - 1)) as i64;
-        let (mut mk, mut ek) = if be == 0 {
-            (frac, -1074)
-        } else {
-            (frac | (1i64 << 52), be - 1075)
-        };
-        if mk == 0 {
-            continue;
-        }
-        let tz = mk.trailing_zeros();
-        mk >>= tz;
-        ek += tz as i32;
-        lo = lo.min(ek);
-        hi = hi.max(ek + (64 - mk.leading_zeros() as i32));
+        let hidden = if be == 0 { 0 } else { 1i64 << 52 };
+        let m0 = frac | hidden;
+        // Subnormals share the exponent of the smallest normals.
+        let e0 = be.max(1) - 1075;
+        // A zero has no bits (its shift is capped at 62; it then stays zero).
+        let tz = (m0 | (1i64 << 62)).trailing_zeros();
+        let mk = m0 >> tz;
+        let ek = e0 + tz as i32;
+        let nz = m0 != 0;
+        let top = ek + (64 - mk.leading_zeros() as i32);
+        lo = if nz { lo.min(ek) } else { lo };
+        hi = if nz { hi.max(top) } else { hi };
         m[k] = if bits >> 63 == 1 { -mk } else { mk };
         e[k] = ek;
     }
@@ -499,9 +500,8 @@ fn orient_int(a: [f64; 3], b: [f64; 3], c: [f64; 3], d: [f64; 3]) -> Option<i8> 
     }
     let mut v = [0i64; 12];
     for k in 0..12 {
-        if m[k] != 0 {
-            v[k] = m[k] << (e[k] - lo);
-        }
+        // Nonzero entries shift by 0..=40; a zero stays zero whatever the (wrapped) shift.
+        v[k] = m[k].wrapping_shl((e[k] - lo) as u32);
     }
     let w = |i: usize, j: usize| (v[i + j] - v[j]) as i128;
     let (e1x, e1y, e1z) = (w(3, 0), w(3, 1), w(3, 2));
@@ -543,11 +543,18 @@ impl Ctx {
             if !(q[0].is_finite() & q[1].is_finite() & q[2].is_finite()) {
                 return Err(BoundError::NonFinite { index });
             }
+            // Plain comparisons (the operands are finite: no NaN handling needed).
             for k in 0..3 {
-                lo[k] = lo[k].min(q[k]);
-                hi[k] = hi[k].max(q[k]);
+                if q[k] < lo[k] {
+                    lo[k] = q[k];
+                }
+                if q[k] > hi[k] {
+                    hi[k] = q[k];
+                }
                 let a = q[k].abs();
-                min_nz = min_nz.min(if a > 0.0 { a } else { f64::INFINITY });
+                if a > 0.0 && a < min_nz {
+                    min_nz = a;
+                }
             }
             p.push(q);
         }
@@ -705,8 +712,17 @@ impl Ctx {
         let cr = cross(e1, e2);
         // |cr − C| ≤ 4.01u |A| for the exact cross product C of the exact differences;
         // 8u leaves room for the rounding of this bound.
-        let err = 8.0 * U * norm(abs_cross(e1, e2));
-        let len = norm(cr);
+        // In the scaled range (robust mode) the squares neither overflow nor underflow, so
+        // the plain `sqrt(x · x)` (within 2.01u) serves; the rescaling `norm` otherwise.
+        let nrm = |a: [f64; 3]| {
+            if self.robust {
+                dot(a, a).sqrt()
+            } else {
+                norm(a)
+            }
+        };
+        let err = 8.0 * U * nrm(abs_cross(e1, e2));
+        let len = nrm(cr);
         // Angle-like error of the computed direction against the exact unit normal N:
         // |x/|x| − X/|X|| ≤ 2|x − X| / |X| and |X| ≥ |x| − |x − X|.
         let (eta_dir, n64) = if self.robust && len > 2.0 * err && len.is_finite() {
@@ -929,6 +945,8 @@ struct Quickhull<'c> {
     /// Horizon edges `(u, v, outer face, visible face)`.
     horizon: Vec<[u32; 4]>,
     new_faces: Vec<u32>,
+    /// The planes of `new_faces`, in the same order (contiguous for [`Quickhull::assign`]).
+    cone: Vec<FacePlane>,
     stamp: u32,
     /// The prefilter's interior point, once chosen (`Some(None)`: none found).
     centre: Option<Option<[f64; 3]>>,
@@ -948,6 +966,7 @@ impl<'c> Quickhull<'c> {
             visible: Vec::with_capacity(64),
             horizon: Vec::with_capacity(64),
             new_faces: Vec::with_capacity(64),
+            cone: Vec::with_capacity(64),
             stamp: 0,
             centre: None,
         }
@@ -987,23 +1006,66 @@ impl<'c> Quickhull<'c> {
         let face = &mut self.faces[f as usize];
         self.next[p as usize] = face.head;
         face.head = p;
-        if face.far == NONE || s > face.far_s || (s == face.far_s && p < face.far) {
-            face.far = p;
-            face.far_s = s;
+        // Non-short-circuit tests and selects (this branch would be unpredictable).
+        let better = (face.far == NONE) | (s > face.far_s) | ((s == face.far_s) & (p < face.far));
+        face.far = if better { p } else { face.far };
+        face.far_s = if better { s } else { face.far_s };
+    }
+
+    /// Copies the planes of `new_faces` into `cone`, for [`Quickhull::assign`].
+    fn load_cone(&mut self) {
+        self.cone.clear();
+        for &f in &self.new_faces {
+            self.cone.push(self.planes[f as usize]);
         }
     }
 
-    /// Assigns `p` to the first of `faces` it is strictly outside of; false when none.
+    /// Hands `p` to the conflict list of one of `new_faces` (whose planes are in `cone`) it is
+    /// strictly outside of; false when it is outside none of them (exact).
+    ///
+    /// Every face's float filter is evaluated first, without early exit (the branch of a
+    /// first-outside loop is unpredictable and costs more than the extra products): when
+    /// some face certifies `p` outside, `p` goes to the one with the largest certified margin
+    /// (a function of the coordinates only, so copies of a point stay together); otherwise
+    /// the faces the filter cannot decide are tried exactly, in order.
     #[inline(always)]
-    fn assign(&mut self, faces_from: usize, p: u32) -> bool {
-        for t in faces_from..self.new_faces.len() {
-            let f = self.new_faces[t];
-            let (sgn, s) = self
-                .ctx
-                .side(&self.planes[f as usize], &self.faces[f as usize].v, p);
-            if sgn > 0 {
-                self.push_conflict(f, p, s);
-                return true;
+    fn assign(&mut self, p: u32) -> bool {
+        let q = self.ctx.p[p as usize];
+        let mut best = 0.0f64;
+        let mut bi = usize::MAX;
+        let mut unsure = false;
+        for (t, pl) in self.cone.iter().enumerate() {
+            let s = pl.eval(&q);
+            // fl(s − bound) > 0 exactly when s > bound (finite operands); NaN (the rational
+            // mode's overflowing planes) never counts as outside and is left unsure.
+            let m = s - pl.bound;
+            if m > best {
+                best = m;
+                bi = t;
+            }
+            unsure |= !(s < -pl.bound);
+        }
+        if let (Some(&f), Some(pl)) = (self.new_faces.get(bi), self.cone.get(bi)) {
+            let s = pl.eval(&q);
+            self.push_conflict(f, p, s);
+            return true;
+        }
+        if unsure {
+            for t in 0..self.cone.len() {
+                let pl = self.cone[t];
+                let s = pl.eval(&q);
+                if !(s < -pl.bound) {
+                    let f = self.new_faces[t];
+                    let v = self.faces[f as usize].v;
+                    if self
+                        .ctx
+                        .orient(v[0] as usize, v[1] as usize, v[2] as usize, p as usize)
+                        > 0
+                    {
+                        self.push_conflict(f, p, s);
+                        return true;
+                    }
+                }
             }
         }
         false
@@ -1050,12 +1112,13 @@ impl<'c> Quickhull<'c> {
             self.new_faces.push(f);
         }
         self.link_all();
+        self.load_cone();
         for p in pts {
             let p = p as u32;
             if p == a || p == b || p == c || p == d {
                 continue;
             }
-            self.assign(0, p);
+            self.assign(p);
         }
         self.todo.extend_from_slice(&[0, 1, 2, 3]);
         Ok(())
@@ -1297,9 +1360,8 @@ impl<'c> Quickhull<'c> {
             self.faces[nf as usize].nb[0] = h;
             let hf = &mut self.faces[h as usize];
             for j in 0..3 {
-                if hf.nb[j] == g && hf.v[j] == v {
-                    hf.nb[j] = nf;
-                }
+                let hit = (hf.nb[j] == g) & (hf.v[j] == v);
+                hf.nb[j] = if hit { nf } else { hf.nb[j] };
             }
             self.by_start[u as usize] = nf;
             self.new_faces.push(nf);
@@ -1313,6 +1375,7 @@ impl<'c> Quickhull<'c> {
         }
         // Hand the visible faces' conflict points to the new faces; points outside none of
         // them are inside the new hull (or on it) and are dropped.
+        self.load_cone();
         let eye_at = self.ctx.p[eye as usize];
         let mut name = eye;
         for t in 0..self.visible.len() {
@@ -1320,7 +1383,7 @@ impl<'c> Quickhull<'c> {
             let mut p = self.faces[g as usize].head;
             while p != NONE {
                 let nxt = self.next[p as usize];
-                if p != eye && !self.assign(0, p) && p < name && self.ctx.p[p as usize] == eye_at {
+                if p != eye && !self.assign(p) && p < name && self.ctx.p[p as usize] == eye_at {
                     // A copy of the eye with a smaller index, in another conflict list (the
                     // prefilter's walk may part copies): the vertex takes the smaller index.
                     name = p;
@@ -1465,9 +1528,13 @@ fn solid_hull(ctx: &Ctx, points: &[Vec3], mut qh: Quickhull) -> Result<Hull, Bou
             }
             let hf = qh.faces[h as usize];
             let u = face.v[(k + 1) % 3];
-            let Some(j) = (0..3).find(|&j| hf.nb[j] == f && hf.v[j] == u) else {
+            // The position in h of the edge back to f (selects, not a search loop).
+            let hit = |j: usize| (hf.nb[j] == f) & (hf.v[j] == u);
+            if !(hit(0) | hit(1) | hit(2)) {
                 continue;
-            };
+            }
+            // The first hit, as a search would find it.
+            let j = usize::from(!hit(0)) * (1 + usize::from(!hit(1)));
             let opp = hf.v[(j + 2) % 3];
             if ctx.side(&qh.planes[f as usize], &face.v, opp).0 == 0 {
                 uf.union(t, slot[h as usize] as usize);
@@ -1532,7 +1599,9 @@ fn solid_hull(ctx: &Ctx, points: &[Vec3], mut qh: Quickhull) -> Result<Hull, Bou
             usize::from(t[1] < t[0] && t[1] < t[2]) + 2 * usize::from(t[2] < t[0] && t[2] < t[1]);
         t.rotate_left(m);
     }
-    tris.sort_unstable_by_key(|x| x.0);
+    tris.sort_unstable_by_key(|x| {
+        (u128::from(x.0[0]) << 64) | (u128::from(x.0[1]) << 32) | u128::from(x.0[2])
+    });
     // One padded plane per facet, from its best-shaped triangle (ties: the first).
     let mut best = vec![(f64::NEG_INFINITY, NONE); alive.len()];
     for (k, (t, r)) in tris.iter().enumerate() {
