@@ -1085,6 +1085,45 @@ macro_rules! hull_tests {
                 assert!(h.to_polyhedron().is_none());
             }
 
+            /// Points exactly on the facets of the cube `[-h, h]^3`, `h = 1 + 2^-20` (and just
+            /// inside them), whose coordinates span exponents from 2^-10 to 2^-62: the exact
+            /// tests of points against coplanar faces take the per-face integer record where
+            /// the bits fit (exponents down to 2^-20) and fall back otherwise; either way only
+            /// the corners are vertices.
+            #[test]
+            fn facet_points_of_mixed_exponents() {
+                let h0 = 1.0 + (2.0f64).powi(-20);
+                let mut p = Vec::new();
+                for c in 0..8 {
+                    p.push([0, 1, 2].map(|k| if c >> k & 1 == 1 { h0 } else { -h0 }));
+                }
+                let mut s = 77u64;
+                let coord = |s: &mut u64| {
+                    let m = 1 + 2 * ((lcg(s) * 511.0) as i64);
+                    // Skewed to small exponents, where the integer record applies.
+                    let u = lcg(s);
+                    let e = 10 + (u * u * 52.0) as i32;
+                    let x = m as f64 * (2.0f64).powi(-e);
+                    if lcg(s) < 0.5 { -x } else { x }
+                };
+                for i in 0..3000 {
+                    let k = i % 3;
+                    let side = if (i / 3) % 2 == 0 { 1.0 } else { -1.0 };
+                    let mut q = [coord(&mut s), coord(&mut s), coord(&mut s)];
+                    // On the facet, or inside it by 2^-20, 2^-40 or 2^-52 (rounded to the twin).
+                    let inset = [0.0, 0.0, (2.0f64).powi(-20), (2.0f64).powi(-40), (2.0f64).powi(-52)];
+                    q[k] = side * (h0 - inset[(i / 6) % 5]);
+                    p.push(q);
+                }
+                let (_, h) = hull_checked(&p);
+                assert_eq!(h.dim, 3);
+                assert_eq!(sorted(h.input_index.clone()), (0..8).collect::<Vec<u32>>());
+                assert_eq!(h.faces.len(), 12);
+                let pts = conv(&p);
+                assert_eq!(quickhull_unfiltered(&pts).unwrap(), h);
+                assert_eq!(quickhull_prefiltered(&pts).unwrap(), h);
+            }
+
             #[test]
             fn cube_extras_are_not_vertices() {
                 let p = cube_with_extras();

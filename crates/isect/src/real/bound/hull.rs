@@ -459,6 +459,93 @@ fn exponent(x: f64) -> i32 {
 // ---------------------------------------------------------------------------------------------
 // Exact predicates on the input, scaled by a power of two.
 
+/// A finite float as `m · 2^e` with `m` odd (or zero): `(m, e, top, nonzero)`, where
+/// `top = e + bit length of |m|`. Branch-free.
+#[inline(always)]
+fn split(x: f64) -> (i64, i32, i32, bool) {
+    let bits = x.to_bits();
+    let be = ((bits >> 52) & 0x7ff) as i32;
+    let frac = (bits & ((1u64 << 52) - 1)) as i64;
+    let hidden = if be == 0 { 0 } else { 1i64 << 52 };
+    let m0 = frac | hidden;
+    // Subnormals share the exponent of the smallest normals; a zero's shift is capped at 62.
+    let tz = (m0 | (1i64 << 62)).trailing_zeros();
+    let mk = m0 >> tz;
+    let ek = be.max(1) - 1075 + tz as i32;
+    let top = ek + (64 - mk.leading_zeros() as i32);
+    (if bits >> 63 == 1 { -mk } else { mk }, ek, top, m0 != 0)
+}
+
+/// A face's exact record for [`FaceInt::side`]: its first corner and its normal
+/// `(b − a) × (c − a)` as integers over `2^lo`, when the nine coordinates are integers of
+/// at most 40 bits over that power of two (`ok`).
+#[derive(Clone, Copy, Debug)]
+struct FaceInt {
+    a: [i128; 3],
+    n: [i128; 3],
+    lo: i32,
+    ok: bool,
+}
+
+impl FaceInt {
+    fn new(a: [f64; 3], b: [f64; 3], c: [f64; 3]) -> FaceInt {
+        let xs = [a[0], a[1], a[2], b[0], b[1], b[2], c[0], c[1], c[2]];
+        let sp = xs.map(split);
+        let (mut lo, mut hi) = (i32::MAX, i32::MIN);
+        for &(_, e, top, nz) in &sp {
+            lo = if nz { lo.min(e) } else { lo };
+            hi = if nz { hi.max(top) } else { hi };
+        }
+        let ok = lo != i32::MAX && hi - lo <= 40;
+        let mut v = [0i128; 9];
+        if ok {
+            for k in 0..9 {
+                // Nonzero entries shift by 0..=40; a zero stays zero.
+                v[k] = i128::from(sp[k].0.wrapping_shl((sp[k].1 - lo) as u32));
+            }
+        }
+        let e1 = [v[3] - v[0], v[4] - v[1], v[5] - v[2]];
+        let e2 = [v[6] - v[0], v[7] - v[1], v[8] - v[2]];
+        // Differences take 41 bits, the products 82, the components 83.
+        let n = [
+            e1[1] * e2[2] - e1[2] * e2[1],
+            e1[2] * e2[0] - e1[0] * e2[2],
+            e1[0] * e2[1] - e1[1] * e2[0],
+        ];
+        FaceInt {
+            a: [v[0], v[1], v[2]],
+            n,
+            lo,
+            ok,
+        }
+    }
+
+    /// Exact sign of `(d − a) · n` ([`Ctx::orient`] of the face's corners and `d`), or `None`
+    /// when the twelve coordinates together are not integers of at most 40 bits over `2^lo`
+    /// (then [`orient_int`]'s own test applies). The terms take 41 + 83 bits, their sum 126:
+    /// no overflow.
+    #[inline]
+    fn side(&self, d: [f64; 3]) -> Option<i8> {
+        if !self.ok {
+            return None;
+        }
+        let sp = d.map(split);
+        let mut fits = true;
+        let mut w = [0i128; 3];
+        for k in 0..3 {
+            let (m, e, top, nz) = sp[k];
+            fits &= !nz | ((e >= self.lo) & (top - self.lo <= 40));
+            let shift = (e - self.lo).clamp(0, 63) as u32;
+            w[k] = i128::from(if nz { m.wrapping_shl(shift) } else { 0 }) - self.a[k];
+        }
+        if !fits {
+            return None;
+        }
+        let det = w[0] * self.n[0] + w[1] * self.n[1] + w[2] * self.n[2];
+        Some(det.signum() as i8)
+    }
+}
+
 /// Exact sign of `(d − a) · ((b − a) × (c − a))` in 128-bit integers when the twelve
 /// coordinates are integers of at most 40 bits over one common power of two (typical of
 /// `f32` data and of points exactly on a hull plane, where the float filter cannot decide);
@@ -934,6 +1021,10 @@ struct Quickhull<'c> {
     ctx: &'c Ctx,
     faces: Vec<Face>,
     planes: Vec<FacePlane>,
+    /// Per face, its exact integer record, valid where `has_int` says so (grown on demand:
+    /// most faces never need one).
+    ints: Vec<FaceInt>,
+    has_int: Vec<bool>,
     free: Vec<u32>,
     /// Conflict lists: the next point after each point.
     next: Vec<u32>,
@@ -959,6 +1050,8 @@ impl<'c> Quickhull<'c> {
             ctx,
             faces: Vec::with_capacity(256),
             planes: Vec::with_capacity(256),
+            ints: Vec::new(),
+            has_int: Vec::with_capacity(256),
             free: Vec::new(),
             next: vec![NONE; n],
             by_start: vec![NONE; n],
@@ -987,6 +1080,7 @@ impl<'c> Quickhull<'c> {
         if let Some(f) = self.free.pop() {
             self.faces[f as usize] = face;
             self.planes[f as usize] = pl;
+            self.has_int[f as usize] = false;
             Ok(f)
         } else {
             let f = self.faces.len();
@@ -997,6 +1091,7 @@ impl<'c> Quickhull<'c> {
             }
             self.faces.push(face);
             self.planes.push(pl);
+            self.has_int.push(false);
             Ok(f as u32)
         }
     }
@@ -1056,12 +1151,7 @@ impl<'c> Quickhull<'c> {
                 let s = pl.eval(&q);
                 if !(s < -pl.bound) {
                     let f = self.new_faces[t];
-                    let v = self.faces[f as usize].v;
-                    if self
-                        .ctx
-                        .orient(v[0] as usize, v[1] as usize, v[2] as usize, p as usize)
-                        > 0
-                    {
+                    if self.exact_side(f, p) > 0 {
                         self.push_conflict(f, p, s);
                         return true;
                     }
@@ -1069,6 +1159,34 @@ impl<'c> Quickhull<'c> {
             }
         }
         false
+    }
+
+    /// Exact sign of the orientation of face `f`'s corners and point `p` ([`Ctx::orient`]),
+    /// through the face's integer record when the coordinates allow it. Out of line: the
+    /// float filter decides most tests, and the callers' loops stay small.
+    #[inline(never)]
+    fn exact_side(&mut self, f: u32, p: u32) -> i8 {
+        let ctx = self.ctx;
+        let v = self.faces[f as usize].v;
+        let fi = if self.has_int[f as usize] {
+            self.ints[f as usize]
+        } else {
+            let fi = FaceInt::new(
+                ctx.p[v[0] as usize],
+                ctx.p[v[1] as usize],
+                ctx.p[v[2] as usize],
+            );
+            if self.ints.len() <= f as usize {
+                self.ints.resize(self.faces.len(), fi);
+            }
+            self.ints[f as usize] = fi;
+            self.has_int[f as usize] = true;
+            fi
+        };
+        match fi.side(ctx.p[p as usize]) {
+            Some(s) => s,
+            None => ctx.orient(v[0] as usize, v[1] as usize, v[2] as usize, p as usize),
+        }
     }
 
     /// Links the faces in `new_faces` to each other by their shared edges (small sets only).
