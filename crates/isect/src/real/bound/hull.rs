@@ -1118,32 +1118,23 @@ impl<'c> Quickhull<'c> {
     /// Hands `p` to the conflict list of one of `new_faces` (whose planes are in `cone`) it is
     /// strictly outside of; false when it is outside none of them (exact).
     ///
-    /// Every face's float filter is evaluated first, without early exit (the branch of a
-    /// first-outside loop is unpredictable and costs more than the extra products): when
-    /// some face certifies `p` outside, `p` goes to the one with the largest certified margin
-    /// (a function of the coordinates only, so copies of a point stay together); otherwise
-    /// the faces the filter cannot decide are tried exactly, in order.
+    /// The float filters first, in order, up to the first face that certifies `p` outside
+    /// (a function of the coordinates only, so copies of a point stay together); only when
+    /// none does are the faces the filter cannot decide tried exactly, in order.
     #[inline(always)]
     fn assign(&mut self, p: u32) -> bool {
         let q = self.ctx.p[p as usize];
-        let mut best = 0.0f64;
-        let mut bi = usize::MAX;
         let mut unsure = false;
         for (t, pl) in self.cone.iter().enumerate() {
             let s = pl.eval(&q);
-            // fl(s − bound) > 0 exactly when s > bound (finite operands); NaN (the rational
-            // mode's overflowing planes) never counts as outside and is left unsure.
-            let m = s - pl.bound;
-            if m > best {
-                best = m;
-                bi = t;
+            if s > pl.bound {
+                if let Some(&f) = self.new_faces.get(t) {
+                    self.push_conflict(f, p, s);
+                    return true;
+                }
             }
+            // NaN (the rational mode's overflowing planes) is left unsure.
             unsure |= !(s < -pl.bound);
-        }
-        if let (Some(&f), Some(pl)) = (self.new_faces.get(bi), self.cone.get(bi)) {
-            let s = pl.eval(&q);
-            self.push_conflict(f, p, s);
-            return true;
         }
         if unsure {
             for t in 0..self.cone.len() {
