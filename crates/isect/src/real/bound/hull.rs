@@ -459,6 +459,93 @@ fn exponent(x: f64) -> i32 {
 // ---------------------------------------------------------------------------------------------
 // Exact predicates on the input, scaled by a power of two.
 
+/// A finite float as `m · 2^e` with `m` odd (or zero): `(m, e, top, nonzero)`, where
+/// `top = e + bit length of |m|`. Branch-free.
+#[inline(always)]
+fn split(x: f64) -> (i64, i32, i32, bool) {
+    let bits = x.to_bits();
+    let be = ((bits >> 52) & 0x7ff) as i32;
+    let frac = (bits & ((1u64 << 52) - 1)) as i64;
+    let hidden = if be == 0 { 0 } else { 1i64 << 52 };
+    let m0 = frac | hidden;
+    // Subnormals share the exponent of the smallest normals; a zero's shift is capped at 62.
+    let tz = (m0 | (1i64 << 62)).trailing_zeros();
+    let mk = m0 >> tz;
+    let ek = be.max(1) - 1075 + tz as i32;
+    let top = ek + (64 - mk.leading_zeros() as i32);
+    (if bits >> 63 == 1 { -mk } else { mk }, ek, top, m0 != 0)
+}
+
+/// A face's exact record for [`FaceInt::side`]: its first corner and its normal
+/// `(b − a) × (c − a)` as integers over `2^lo`, when the nine coordinates are integers of
+/// at most 40 bits over that power of two (`ok`).
+#[derive(Clone, Copy, Debug)]
+struct FaceInt {
+    a: [i128; 3],
+    n: [i128; 3],
+    lo: i32,
+    ok: bool,
+}
+
+impl FaceInt {
+    fn new(a: [f64; 3], b: [f64; 3], c: [f64; 3]) -> FaceInt {
+        let xs = [a[0], a[1], a[2], b[0], b[1], b[2], c[0], c[1], c[2]];
+        let sp = xs.map(split);
+        let (mut lo, mut hi) = (i32::MAX, i32::MIN);
+        for &(_, e, top, nz) in &sp {
+            lo = if nz { lo.min(e) } else { lo };
+            hi = if nz { hi.max(top) } else { hi };
+        }
+        let ok = lo != i32::MAX && hi - lo <= 40;
+        let mut v = [0i128; 9];
+        if ok {
+            for k in 0..9 {
+                // Nonzero entries shift by 0..=40; a zero stays zero.
+                v[k] = i128::from(sp[k].0.wrapping_shl((sp[k].1 - lo) as u32));
+            }
+        }
+        let e1 = [v[3] - v[0], v[4] - v[1], v[5] - v[2]];
+        let e2 = [v[6] - v[0], v[7] - v[1], v[8] - v[2]];
+        // Differences take 41 bits, the products 82, the components 83.
+        let n = [
+            e1[1] * e2[2] - e1[2] * e2[1],
+            e1[2] * e2[0] - e1[0] * e2[2],
+            e1[0] * e2[1] - e1[1] * e2[0],
+        ];
+        FaceInt {
+            a: [v[0], v[1], v[2]],
+            n,
+            lo,
+            ok,
+        }
+    }
+
+    /// Exact sign of `(d − a) · n` ([`Ctx::orient`] of the face's corners and `d`), or `None`
+    /// when the twelve coordinates together are not integers of at most 40 bits over `2^lo`
+    /// (then [`orient_int`]'s own test applies). The terms take 41 + 83 bits, their sum 126:
+    /// no overflow.
+    #[inline]
+    fn side(&self, d: [f64; 3]) -> Option<i8> {
+        if !self.ok {
+            return None;
+        }
+        let sp = d.map(split);
+        let mut fits = true;
+        let mut w = [0i128; 3];
+        for k in 0..3 {
+            let (m, e, top, nz) = sp[k];
+            fits &= !nz | ((e >= self.lo) & (top - self.lo <= 40));
+            let shift = (e - self.lo).clamp(0, 63) as u32;
+            w[k] = i128::from(if nz { m.wrapping_shl(shift) } else { 0 }) - self.a[k];
+        }
+        if !fits {
+            return None;
+        }
+        let det = w[0] * self.n[0] + w[1] * self.n[1] + w[2] * self.n[2];
+        Some(det.signum() as i8)
+    }
+}
+
 /// Exact sign of `(d − a) · ((b − a) × (c − a))` in 128-bit integers when the twelve
 /// coordinates are integers of at most 40 bits over one common power of two (typical of
 /// `f32` data and of points exactly on a hull plane, where the float filter cannot decide);
@@ -471,23 +558,24 @@ fn orient_int(a: [f64; 3], b: [f64; 3], c: [f64; 3], d: [f64; 3]) -> Option<i8> 
     let mut m = [0i64; 12];
     let mut e = [0i32; 12];
     let (mut lo, mut hi) = (i32::MAX, i32::MIN);
+    // Written without data-dependent branches (selects only): this runs for every point
+    // exactly on a hull plane.
     for k in 0..12 {
         let bits = xs[k].to_bits();
         let be = ((bits >> 52) & 0x7ff) as i32;
         let frac = (bits & ((1u64 << 52) - 1)) as i64;
-        let (mut mk, mut ek) = if be == 0 {
-            (frac, -1074)
-        } else {
-            (frac | (1i64 << 52), be - 1075)
-        };
-        if mk == 0 {
-            continue;
-        }
-        let tz = mk.trailing_zeros();
-        mk >>= tz;
-        ek += tz as i32;
-        lo = lo.min(ek);
-        hi = hi.max(ek + (64 - mk.leading_zeros() as i32));
+        let hidden = if be == 0 { 0 } else { 1i64 << 52 };
+        let m0 = frac | hidden;
+        // Subnormals share the exponent of the smallest normals.
+        let e0 = be.max(1) - 1075;
+        // A zero has no bits (its shift is capped at 62; it then stays zero).
+        let tz = (m0 | (1i64 << 62)).trailing_zeros();
+        let mk = m0 >> tz;
+        let ek = e0 + tz as i32;
+        let nz = m0 != 0;
+        let top = ek + (64 - mk.leading_zeros() as i32);
+        lo = if nz { lo.min(ek) } else { lo };
+        hi = if nz { hi.max(top) } else { hi };
         m[k] = if bits >> 63 == 1 { -mk } else { mk };
         e[k] = ek;
     }
@@ -499,9 +587,8 @@ fn orient_int(a: [f64; 3], b: [f64; 3], c: [f64; 3], d: [f64; 3]) -> Option<i8> 
     }
     let mut v = [0i64; 12];
     for k in 0..12 {
-        if m[k] != 0 {
-            v[k] = m[k] << (e[k] - lo);
-        }
+        // Nonzero entries shift by 0..=40; a zero stays zero whatever the (wrapped) shift.
+        v[k] = m[k].wrapping_shl((e[k] - lo) as u32);
     }
     let w = |i: usize, j: usize| (v[i + j] - v[j]) as i128;
     let (e1x, e1y, e1z) = (w(3, 0), w(3, 1), w(3, 2));
@@ -543,11 +630,18 @@ impl Ctx {
             if !(q[0].is_finite() & q[1].is_finite() & q[2].is_finite()) {
                 return Err(BoundError::NonFinite { index });
             }
+            // Plain comparisons (the operands are finite: no NaN handling needed).
             for k in 0..3 {
-                lo[k] = lo[k].min(q[k]);
-                hi[k] = hi[k].max(q[k]);
+                if q[k] < lo[k] {
+                    lo[k] = q[k];
+                }
+                if q[k] > hi[k] {
+                    hi[k] = q[k];
+                }
                 let a = q[k].abs();
-                min_nz = min_nz.min(if a > 0.0 { a } else { f64::INFINITY });
+                if a > 0.0 && a < min_nz {
+                    min_nz = a;
+                }
             }
             p.push(q);
         }
@@ -705,8 +799,17 @@ impl Ctx {
         let cr = cross(e1, e2);
         // |cr − C| ≤ 4.01u |A| for the exact cross product C of the exact differences;
         // 8u leaves room for the rounding of this bound.
-        let err = 8.0 * U * norm(abs_cross(e1, e2));
-        let len = norm(cr);
+        // In the scaled range (robust mode) the squares neither overflow nor underflow, so
+        // the plain `sqrt(x · x)` (within 2.01u) serves; the rescaling `norm` otherwise.
+        let nrm = |a: [f64; 3]| {
+            if self.robust {
+                dot(a, a).sqrt()
+            } else {
+                norm(a)
+            }
+        };
+        let err = 8.0 * U * nrm(abs_cross(e1, e2));
+        let len = nrm(cr);
         // Angle-like error of the computed direction against the exact unit normal N:
         // |x/|x| − X/|X|| ≤ 2|x − X| / |X| and |X| ≥ |x| − |x − X|.
         let (eta_dir, n64) = if self.robust && len > 2.0 * err && len.is_finite() {
@@ -918,6 +1021,10 @@ struct Quickhull<'c> {
     ctx: &'c Ctx,
     faces: Vec<Face>,
     planes: Vec<FacePlane>,
+    /// Per face, its exact integer record, valid where `has_int` says so (grown on demand:
+    /// most faces never need one).
+    ints: Vec<FaceInt>,
+    has_int: Vec<bool>,
     free: Vec<u32>,
     /// Conflict lists: the next point after each point.
     next: Vec<u32>,
@@ -929,6 +1036,8 @@ struct Quickhull<'c> {
     /// Horizon edges `(u, v, outer face, visible face)`.
     horizon: Vec<[u32; 4]>,
     new_faces: Vec<u32>,
+    /// The planes of `new_faces`, in the same order (contiguous for [`Quickhull::assign`]).
+    cone: Vec<FacePlane>,
     stamp: u32,
     /// The prefilter's interior point, once chosen (`Some(None)`: none found).
     centre: Option<Option<[f64; 3]>>,
@@ -941,6 +1050,8 @@ impl<'c> Quickhull<'c> {
             ctx,
             faces: Vec::with_capacity(256),
             planes: Vec::with_capacity(256),
+            ints: Vec::new(),
+            has_int: Vec::with_capacity(256),
             free: Vec::new(),
             next: vec![NONE; n],
             by_start: vec![NONE; n],
@@ -948,6 +1059,7 @@ impl<'c> Quickhull<'c> {
             visible: Vec::with_capacity(64),
             horizon: Vec::with_capacity(64),
             new_faces: Vec::with_capacity(64),
+            cone: Vec::with_capacity(64),
             stamp: 0,
             centre: None,
         }
@@ -968,6 +1080,7 @@ impl<'c> Quickhull<'c> {
         if let Some(f) = self.free.pop() {
             self.faces[f as usize] = face;
             self.planes[f as usize] = pl;
+            self.has_int[f as usize] = false;
             Ok(f)
         } else {
             let f = self.faces.len();
@@ -978,6 +1091,7 @@ impl<'c> Quickhull<'c> {
             }
             self.faces.push(face);
             self.planes.push(pl);
+            self.has_int.push(false);
             Ok(f as u32)
         }
     }
@@ -987,26 +1101,83 @@ impl<'c> Quickhull<'c> {
         let face = &mut self.faces[f as usize];
         self.next[p as usize] = face.head;
         face.head = p;
-        if face.far == NONE || s > face.far_s || (s == face.far_s && p < face.far) {
-            face.far = p;
-            face.far_s = s;
+        // Non-short-circuit tests and selects (this branch would be unpredictable).
+        let better = (face.far == NONE) | (s > face.far_s) | ((s == face.far_s) & (p < face.far));
+        face.far = if better { p } else { face.far };
+        face.far_s = if better { s } else { face.far_s };
+    }
+
+    /// Copies the planes of `new_faces` into `cone`, for [`Quickhull::assign`].
+    fn load_cone(&mut self) {
+        self.cone.clear();
+        for &f in &self.new_faces {
+            self.cone.push(self.planes[f as usize]);
         }
     }
 
-    /// Assigns `p` to the first of `faces` it is strictly outside of; false when none.
+    /// Hands `p` to the conflict list of one of `new_faces` (whose planes are in `cone`) it is
+    /// strictly outside of; false when it is outside none of them (exact).
+    ///
+    /// The float filters first, in order, up to the first face that certifies `p` outside
+    /// (a function of the coordinates only, so copies of a point stay together); only when
+    /// none does are the faces the filter cannot decide tried exactly, in order.
     #[inline(always)]
-    fn assign(&mut self, faces_from: usize, p: u32) -> bool {
-        for t in faces_from..self.new_faces.len() {
-            let f = self.new_faces[t];
-            let (sgn, s) = self
-                .ctx
-                .side(&self.planes[f as usize], &self.faces[f as usize].v, p);
-            if sgn > 0 {
-                self.push_conflict(f, p, s);
-                return true;
+    fn assign(&mut self, p: u32) -> bool {
+        let q = self.ctx.p[p as usize];
+        let mut unsure = false;
+        for (t, pl) in self.cone.iter().enumerate() {
+            let s = pl.eval(&q);
+            if s > pl.bound {
+                if let Some(&f) = self.new_faces.get(t) {
+                    self.push_conflict(f, p, s);
+                    return true;
+                }
+            }
+            // NaN (the rational mode's overflowing planes) is left unsure.
+            unsure |= !(s < -pl.bound);
+        }
+        if unsure {
+            for t in 0..self.cone.len() {
+                let pl = self.cone[t];
+                let s = pl.eval(&q);
+                if !(s < -pl.bound) {
+                    let f = self.new_faces[t];
+                    if self.exact_side(f, p) > 0 {
+                        self.push_conflict(f, p, s);
+                        return true;
+                    }
+                }
             }
         }
         false
+    }
+
+    /// Exact sign of the orientation of face `f`'s corners and point `p` ([`Ctx::orient`]),
+    /// through the face's integer record when the coordinates allow it. Out of line: the
+    /// float filter decides most tests, and the callers' loops stay small.
+    #[inline(never)]
+    fn exact_side(&mut self, f: u32, p: u32) -> i8 {
+        let ctx = self.ctx;
+        let v = self.faces[f as usize].v;
+        let fi = if self.has_int[f as usize] {
+            self.ints[f as usize]
+        } else {
+            let fi = FaceInt::new(
+                ctx.p[v[0] as usize],
+                ctx.p[v[1] as usize],
+                ctx.p[v[2] as usize],
+            );
+            if self.ints.len() <= f as usize {
+                self.ints.resize(self.faces.len(), fi);
+            }
+            self.ints[f as usize] = fi;
+            self.has_int[f as usize] = true;
+            fi
+        };
+        match fi.side(ctx.p[p as usize]) {
+            Some(s) => s,
+            None => ctx.orient(v[0] as usize, v[1] as usize, v[2] as usize, p as usize),
+        }
     }
 
     /// Links the faces in `new_faces` to each other by their shared edges (small sets only).
@@ -1050,12 +1221,13 @@ impl<'c> Quickhull<'c> {
             self.new_faces.push(f);
         }
         self.link_all();
+        self.load_cone();
         for p in pts {
             let p = p as u32;
             if p == a || p == b || p == c || p == d {
                 continue;
             }
-            self.assign(0, p);
+            self.assign(p);
         }
         self.todo.extend_from_slice(&[0, 1, 2, 3]);
         Ok(())
@@ -1297,9 +1469,8 @@ impl<'c> Quickhull<'c> {
             self.faces[nf as usize].nb[0] = h;
             let hf = &mut self.faces[h as usize];
             for j in 0..3 {
-                if hf.nb[j] == g && hf.v[j] == v {
-                    hf.nb[j] = nf;
-                }
+                let hit = (hf.nb[j] == g) & (hf.v[j] == v);
+                hf.nb[j] = if hit { nf } else { hf.nb[j] };
             }
             self.by_start[u as usize] = nf;
             self.new_faces.push(nf);
@@ -1313,6 +1484,7 @@ impl<'c> Quickhull<'c> {
         }
         // Hand the visible faces' conflict points to the new faces; points outside none of
         // them are inside the new hull (or on it) and are dropped.
+        self.load_cone();
         let eye_at = self.ctx.p[eye as usize];
         let mut name = eye;
         for t in 0..self.visible.len() {
@@ -1320,7 +1492,7 @@ impl<'c> Quickhull<'c> {
             let mut p = self.faces[g as usize].head;
             while p != NONE {
                 let nxt = self.next[p as usize];
-                if p != eye && !self.assign(0, p) && p < name && self.ctx.p[p as usize] == eye_at {
+                if p != eye && !self.assign(p) && p < name && self.ctx.p[p as usize] == eye_at {
                     // A copy of the eye with a smaller index, in another conflict list (the
                     // prefilter's walk may part copies): the vertex takes the smaller index.
                     name = p;
@@ -1465,9 +1637,13 @@ fn solid_hull(ctx: &Ctx, points: &[Vec3], mut qh: Quickhull) -> Result<Hull, Bou
             }
             let hf = qh.faces[h as usize];
             let u = face.v[(k + 1) % 3];
-            let Some(j) = (0..3).find(|&j| hf.nb[j] == f && hf.v[j] == u) else {
+            // The position in h of the edge back to f (selects, not a search loop).
+            let hit = |j: usize| (hf.nb[j] == f) & (hf.v[j] == u);
+            if !(hit(0) | hit(1) | hit(2)) {
                 continue;
-            };
+            }
+            // The first hit, as a search would find it.
+            let j = usize::from(!hit(0)) * (1 + usize::from(!hit(1)));
             let opp = hf.v[(j + 2) % 3];
             if ctx.side(&qh.planes[f as usize], &face.v, opp).0 == 0 {
                 uf.union(t, slot[h as usize] as usize);
@@ -1532,7 +1708,9 @@ fn solid_hull(ctx: &Ctx, points: &[Vec3], mut qh: Quickhull) -> Result<Hull, Bou
             usize::from(t[1] < t[0] && t[1] < t[2]) + 2 * usize::from(t[2] < t[0] && t[2] < t[1]);
         t.rotate_left(m);
     }
-    tris.sort_unstable_by_key(|x| x.0);
+    tris.sort_unstable_by_key(|x| {
+        (u128::from(x.0[0]) << 64) | (u128::from(x.0[1]) << 32) | u128::from(x.0[2])
+    });
     // One padded plane per facet, from its best-shaped triangle (ties: the first).
     let mut best = vec![(f64::NEG_INFINITY, NONE); alive.len()];
     for (k, (t, r)) in tris.iter().enumerate() {
