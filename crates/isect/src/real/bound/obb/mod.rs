@@ -1024,6 +1024,9 @@ fn calipers(p: &[[f64; 2]], h: f64, crit: ObbCriterion) -> (Score, [f64; 2]) {
     fn dot(a: [f64; 2], b: [f64; 2]) -> f64 {
         a[0] * b[0] + a[1] * b[1]
     }
+    if m <= CALIPERS_SMALL {
+        return calipers_small(p, h, crit);
+    }
     // Edge vectors are not normalized: the pointer moves compare projections on one
     // direction (scale-free), and lengths are divided by |d| only where a score is formed.
     let edge = |i: usize| {
@@ -1072,6 +1075,52 @@ fn calipers(p: &[[f64; 2]], h: f64, crit: ObbCriterion) -> (Score, [f64; 2]) {
         let a = dot(p[jmax], e) - dot(p[jmin], e);
         let b = dot(p[kn], nrm) - dot(p[i], nrm);
         // Volume: skip the square root unless this edge can be the best.
+        if matches!(crit, ObbCriterion::Volume) && a * b / l2 * h > best.0 .0 {
+            continue;
+        }
+        let l = l2.sqrt();
+        let s = score_of(DVec3::new(a / l, b / l, h), crit);
+        if less(s, best.0) {
+            best = (s, [e[0] / l, e[1] / l]);
+        }
+    }
+    best
+}
+
+/// Polygons up to this many vertices go to [`calipers_small`].
+const CALIPERS_SMALL: usize = 32;
+
+/// [`calipers`] for a small polygon (at least 3 vertices): each edge's rectangle from the
+/// extremes over every vertex, by branch-free minima and maxima instead of moving pointers
+/// (on a few dozen vertices the pointers' unpredictable loop exits cost more than the extra
+/// products). The same rectangles as the calipers, so the same answer.
+fn calipers_small(p: &[[f64; 2]], h: f64, crit: ObbCriterion) -> (Score, [f64; 2]) {
+    let m = p.len();
+    let mut xs = [0.0f64; CALIPERS_SMALL];
+    let mut ys = [0.0f64; CALIPERS_SMALL];
+    for (i, q) in p.iter().take(CALIPERS_SMALL).enumerate() {
+        xs[i] = q[0];
+        ys[i] = q[1];
+    }
+    let (xs, ys) = (&xs[..m], &ys[..m]);
+    let mut best = (score_of(DVec3::splat(f64::INFINITY), crit), [1.0, 0.0]);
+    for i in 0..m {
+        let j = if i + 1 == m { 0 } else { i + 1 };
+        let e = [xs[j] - xs[i], ys[j] - ys[i]];
+        let l2 = e[0] * e[0] + e[1] * e[1];
+        if !(l2 > 0.0) {
+            continue;
+        }
+        let (mut lo, mut hi, mut top) = (f64::INFINITY, f64::NEG_INFINITY, f64::NEG_INFINITY);
+        for k in 0..m {
+            let s = xs[k] * e[0] + ys[k] * e[1];
+            let t = ys[k] * e[0] - xs[k] * e[1];
+            lo = lo.min(s);
+            hi = hi.max(s);
+            top = top.max(t);
+        }
+        let a = hi - lo;
+        let b = top - (ys[i] * e[0] - xs[i] * e[1]);
         if matches!(crit, ObbCriterion::Volume) && a * b / l2 * h > best.0 .0 {
             continue;
         }
@@ -1303,6 +1352,14 @@ impl Topo {
     /// Only the faces around the silhouette are classified (lazily, stamped per walk): the walk
     /// starts at the vertex extreme along `u`, which is on the silhouette.
     fn silhouette(&self, w: DVec3, u: DVec3, v: DVec3, sc: &mut Scratch) -> bool {
+        self.silhouette_walk(w, u, v, sc) && self.supports(u, v, &sc.hull, &sc.hull_idx)
+    }
+
+    /// [`Topo::silhouette`] without its final check: the walk's polygon, made convex, in
+    /// `sc.hull` (`false` only when the walk does not close). Its vertices are projected
+    /// vertices and it is convex, so it lies inside the projection even when rounding misled
+    /// the walk: good enough for a lower bound, not for an exact score.
+    fn silhouette_walk(&self, w: DVec3, u: DVec3, v: DVec3, sc: &mut Scratch) -> bool {
         let nf = self.f.len();
         if sc.stamp.len() != nf {
             sc.stamp.clear();
@@ -1386,7 +1443,18 @@ impl Topo {
             }
         }
         convexify(&sc.proj, &sc.proj_idx, &mut sc.hull, &mut sc.hull_idx);
-        self.supports(u, v, &sc.hull, &sc.hull_idx)
+        // Left turns only, from the lowest vertex; it winds once (so it is convex and simple)
+        // exactly when its heights rise and then fall.
+        let mut falling = false;
+        for i in 1..sc.hull.len() {
+            let (a, b) = (sc.hull[i - 1][1], sc.hull[i][1]);
+            if b < a {
+                falling = true;
+            } else if b > a && falling {
+                return false;
+            }
+        }
+        sc.hull.len() >= 3
     }
 
     /// Checks that every edge of the convex CCW polygon `poly` (projections on `(u, v)` of the

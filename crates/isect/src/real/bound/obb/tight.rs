@@ -27,16 +27,18 @@ pub fn tight_area(points: &[Vec3]) -> Result<Obb, BoundError> {
 /// - every distinct hull-face normal as a box axis, with the best rotation about it found
 ///   exactly by rotating calipers on the projected hull (this contains every box with a face
 ///   flush with a hull face, in particular each frame Open3D's minimal OBB tries);
-/// - then local refinement of the best few: coordinate descent of exact rotations about the
-///   box's axes and Nelder–Mead over small rotations (in the box's own frame), alternated
-///   until a round does not improve.
+/// - then local refinement of the best box found: coordinate descent of exact rotations about
+///   the box's axes and Nelder–Mead over small rotations (in the box's own frame), alternated
+///   until a round does not improve (at most two rounds).
 ///
 /// Speed: the face normals are visited best-first by a lower bound (the hull's exact extent
 /// along the normal, found by support ascents from the face, times the best rectangle of a
 /// subset of the hull's vertices, extreme along 16 or, for hulls of over 3000 vertices, 64
 /// spread directions, whose own small hull is built with exact orientation signs; that
 /// rectangle is only computed for normals a cheaper bound, the subset's projected area,
-/// cannot rule out), and the search stops when the next bound cannot beat the best box so
+/// cannot rule out; the subset's projection there is its silhouette walk made convex, which
+/// lies inside the hull's projection even where rounding misleads the walk, so it needs no
+/// check), and the search stops when the next bound cannot beat the best box so
 /// far; a projection of the
 /// hull is a silhouette walk on its half-edge topology (plus two support ascents), measured
 /// first on every few of its vertices. Each walk is checked (every edge of the projected
@@ -50,9 +52,14 @@ pub fn tight_area(points: &[Vec3]) -> Result<Obb, BoundError> {
 /// flat input rotated) is treated as flat input: the least-area rectangle in the plane of
 /// its largest face, times its thickness.
 ///
-/// The optimum over face-flush boxes is exact for the given hull (up to `f64` rounding); the
+/// The optimum over face-flush boxes is exact for the given hull (up to `f64` rounding); it
+/// contains every frame Open3D's minimal OBB tries (one per hull triangle, with an edge of the
+/// triangle as an axis), so the result is never worse than that box beyond rounding. The
 /// refinement only improves on it, but it is a local search, so the result is not certified
-/// optimal (O'Rourke's exact algorithm is cubic). Flat input (hull of dimension 2) gets the
+/// optimal (O'Rourke's exact algorithm is cubic). Cost: the hull, plus, per distinct face
+/// normal, two support ascents and the cheap bound, for most normals the subset's rectangle,
+/// and for the few whose bound beats the best box so far a silhouette walk of the whole hull
+/// and calipers; then one refinement. Flat input (hull of dimension 2) gets the
 /// least-area rectangle of the polygon (rotating calipers) and a zero-thickness box; collinear
 /// input a box along its segment. `hull` should be the hull of `points`; it only steers the
 /// search: the box is fitted to every one of `points` and containment is exact.
@@ -326,11 +333,11 @@ fn tight_axes(hv: &[DVec3], hull: &Hull, crit: ObbCriterion) -> [DVec3; 3] {
     }
     // Scores from silhouettes are exact up to rounding; re-score on the vertices. Each of the
     // best few is refined (a refinement stops as soon as a round does not improve).
-    for (_, a) in top {
+    for &(_, a) in &top {
         consider(score_axes(hv, &a, crit), a, &mut best);
-        let r = refine(shape, a, crit, &mut sc, 2, 80);
-        consider(score_axes(hv, &r.1, crit), r.1, &mut best);
     }
+    let r = refine(shape, best.1, crit, &mut sc, 2, 80);
+    consider(score_axes(hv, &r.1, crit), r.1, &mut best);
     best.1
 }
 
@@ -424,7 +431,9 @@ fn lower_bound(
         }
     }
     let s = match sh {
-        Shape::Hull(t) if t.silhouette(w, axes[1], axes[2], sc) => calipers(&sc.hull, h, crit).0,
+        Shape::Hull(t) if t.silhouette_walk(w, axes[1], axes[2], sc) => {
+            calipers(&sc.hull, h, crit).0
+        }
         _ => {
             project_hull(pts, axes[1], axes[2], w, sc);
             calipers(&sc.hull, h, crit).0
