@@ -1115,9 +1115,9 @@ fn calipers_small(p: &[[f64; 2]], h: f64, crit: ObbCriterion) -> (Score, [f64; 2
         for k in 0..m {
             let s = xs[k] * e[0] + ys[k] * e[1];
             let t = ys[k] * e[0] - xs[k] * e[1];
-            lo = lo.min(s);
-            hi = hi.max(s);
-            top = top.max(t);
+            lo = if s < lo { s } else { lo };
+            hi = if s > hi { s } else { hi };
+            top = if t > top { t } else { top };
         }
         let a = hi - lo;
         let b = top - (ys[i] * e[0] - xs[i] * e[1]);

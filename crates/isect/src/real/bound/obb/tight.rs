@@ -257,8 +257,18 @@ fn tight_axes(hv: &[DVec3], hull: &Hull, crit: ObbCriterion) -> [DVec3; 3] {
     // Stage 1, every normal: the exact extent `h` (with the vertices found, as starts for
     // the exact evaluation's ascents) and the cheap bound.
     let mut cheap: Vec<(Score, usize, [u32; 2], f64)> = Vec::with_capacity(normals.len());
+    // The subset's extremes along the normal: by ascents on its own hull from the previous
+    // normal's answers when it has one (a few steps instead of a pass over the subset).
+    let (mut s_lo, mut s_hi) = (0usize, 0usize);
     for (i, &(n, tag)) in normals.iter().enumerate() {
-        let (ext, slo, shi) = extent(small_shape.pts(), n);
+        let (ext, slo, shi) = match (&small_topo, &topo) {
+            (Some(st), Some(_)) => {
+                st.support(n, &mut s_hi);
+                st.support(-n, &mut s_lo);
+                (0.0, s_lo, s_hi)
+            }
+            _ => extent(small_shape.pts(), n),
+        };
         let face = (tag & !FLIP) as usize;
         let (h, ends) = match &topo {
             Some(t) => {
@@ -288,6 +298,10 @@ fn tight_axes(hv: &[DVec3], hull: &Hull, crit: ObbCriterion) -> [DVec3; 3] {
     // found, no remaining normal can.
     let mut pending: std::collections::BinaryHeap<Pending> = std::collections::BinaryHeap::new();
     let mut next = 0;
+    // The subset's extreme along the frame's first in-plane axis, carried between normals.
+    let mut small_u = 0usize;
+    // The subset's walks get their own scratch (the face stamps are sized per polytope).
+    let mut sc_small = Scratch::default();
     loop {
         let c = cheap.get(next).map(|e| e.0);
         let q = pending.peek().map(|e| e.0);
@@ -325,7 +339,14 @@ fn tight_axes(hv: &[DVec3], hull: &Hull, crit: ObbCriterion) -> [DVec3; 3] {
                 next = cheap.len();
                 continue;
             }
-            let (l1, _, hu) = lower_bound(small_shape, &frame(normals[i].0), h, crit, &mut sc);
+            let (l1, hu) = lower_bound(
+                small_shape,
+                &frame(normals[i].0),
+                h,
+                crit,
+                &mut sc_small,
+                &mut small_u,
+            );
             if less(l1, bound) {
                 pending.push(Pending(l1, i, [ends[0], ends[1], map(hu)]));
             }
@@ -406,40 +427,37 @@ fn area_bound(t: &Topo, h: f64, n: DVec3, crit: ObbCriterion) -> Score {
 /// A lower bound on the best box about `axes[0]`, of extent `h` along it, around any
 /// superset of the shape's vertices: the best rectangle of the shape's own projection.
 ///
-/// Also returns the indices (into the shape's vertices) of the vertex lowest along the axis
-/// and highest along `axes[1]`, as starting points for the exact evaluation's ascents.
+/// Also returns the index (into the shape's vertices) of the vertex highest along `axes[1]`,
+/// a starting point for the exact evaluation's ascents; `hint_u` is where the search for it
+/// starts on a polytope (and is updated to it).
 fn lower_bound(
     sh: Shape,
     axes: &[DVec3; 3],
     h: f64,
     crit: ObbCriterion,
     sc: &mut Scratch,
-) -> (Score, usize, usize) {
-    let pts = sh.pts();
+    hint_u: &mut usize,
+) -> (Score, usize) {
     let w = axes[0];
-    let (mut lo, mut iw, mut iu, mut hu) = (f64::INFINITY, 0, 0, f64::NEG_INFINITY);
-    for (i, p) in pts.iter().enumerate() {
-        let s = p.dot(w);
-        if s < lo {
-            lo = s;
-            iw = i;
+    if let Shape::Hull(t) = sh {
+        sc.hint_u = *hint_u;
+        let ok = t.silhouette_walk(w, axes[1], axes[2], sc);
+        *hint_u = sc.hint_u;
+        if ok {
+            return (calipers(&sc.hull, h, crit).0, *hint_u);
         }
+    }
+    let pts = sh.pts();
+    let (mut iu, mut hu) = (0, f64::NEG_INFINITY);
+    for (i, p) in pts.iter().enumerate() {
         let t = p.dot(axes[1]);
         if t > hu {
             hu = t;
             iu = i;
         }
     }
-    let s = match sh {
-        Shape::Hull(t) if t.silhouette_walk(w, axes[1], axes[2], sc) => {
-            calipers(&sc.hull, h, crit).0
-        }
-        _ => {
-            project_hull(pts, axes[1], axes[2], w, sc);
-            calipers(&sc.hull, h, crit).0
-        }
-    };
-    (s, iw, iu)
+    project_hull(pts, axes[1], axes[2], w, sc);
+    (calipers(&sc.hull, h, crit).0, iu)
 }
 
 /// The axes for a hull that is flat up to rounding (a flat set rotated, or rounded to the
