@@ -27,16 +27,18 @@ pub fn tight_area(points: &[Vec3]) -> Result<Obb, BoundError> {
 /// - every distinct hull-face normal as a box axis, with the best rotation about it found
 ///   exactly by rotating calipers on the projected hull (this contains every box with a face
 ///   flush with a hull face, in particular each frame Open3D's minimal OBB tries);
-/// - then local refinement of the best few: coordinate descent of exact rotations about the
-///   box's axes and Nelder–Mead over small rotations (in the box's own frame), alternated
-///   until a round does not improve.
+/// - then local refinement of the best box found: coordinate descent of exact rotations about
+///   the box's axes and Nelder–Mead over small rotations (in the box's own frame), alternated
+///   until a round does not improve (at most two rounds).
 ///
 /// Speed: the face normals are visited best-first by a lower bound (the hull's exact extent
 /// along the normal, found by support ascents from the face, times the best rectangle of a
 /// subset of the hull's vertices, extreme along 16 or, for hulls of over 3000 vertices, 64
 /// spread directions, whose own small hull is built with exact orientation signs; that
 /// rectangle is only computed for normals a cheaper bound, the subset's projected area,
-/// cannot rule out), and the search stops when the next bound cannot beat the best box so
+/// cannot rule out; the subset's projection there is its silhouette walk made convex, which
+/// lies inside the hull's projection even where rounding misleads the walk, so it needs no
+/// check), and the search stops when the next bound cannot beat the best box so
 /// far; a projection of the
 /// hull is a silhouette walk on its half-edge topology (plus two support ascents), measured
 /// first on every few of its vertices. Each walk is checked (every edge of the projected
@@ -50,9 +52,14 @@ pub fn tight_area(points: &[Vec3]) -> Result<Obb, BoundError> {
 /// flat input rotated) is treated as flat input: the least-area rectangle in the plane of
 /// its largest face, times its thickness.
 ///
-/// The optimum over face-flush boxes is exact for the given hull (up to `f64` rounding); the
+/// The optimum over face-flush boxes is exact for the given hull (up to `f64` rounding); it
+/// contains every frame Open3D's minimal OBB tries (one per hull triangle, with an edge of the
+/// triangle as an axis), so the result is never worse than that box beyond rounding. The
 /// refinement only improves on it, but it is a local search, so the result is not certified
-/// optimal (O'Rourke's exact algorithm is cubic). Flat input (hull of dimension 2) gets the
+/// optimal (O'Rourke's exact algorithm is cubic). Cost: the hull, plus, per distinct face
+/// normal, two support ascents and the cheap bound, for most normals the subset's rectangle,
+/// and for the few whose bound beats the best box so far a silhouette walk of the whole hull
+/// and calipers; then one refinement. Flat input (hull of dimension 2) gets the
 /// least-area rectangle of the polygon (rotating calipers) and a zero-thickness box; collinear
 /// input a box along its segment. `hull` should be the hull of `points`; it only steers the
 /// search: the box is fitted to every one of `points` and containment is exact.
@@ -250,8 +257,18 @@ fn tight_axes(hv: &[DVec3], hull: &Hull, crit: ObbCriterion) -> [DVec3; 3] {
     // Stage 1, every normal: the exact extent `h` (with the vertices found, as starts for
     // the exact evaluation's ascents) and the cheap bound.
     let mut cheap: Vec<(Score, usize, [u32; 2], f64)> = Vec::with_capacity(normals.len());
+    // The subset's extremes along the normal: by ascents on its own hull from the previous
+    // normal's answers when it has one (a few steps instead of a pass over the subset).
+    let (mut s_lo, mut s_hi) = (0usize, 0usize);
     for (i, &(n, tag)) in normals.iter().enumerate() {
-        let (ext, slo, shi) = extent(small_shape.pts(), n);
+        let (ext, slo, shi) = match (&small_topo, &topo) {
+            (Some(st), Some(_)) => {
+                st.support(n, &mut s_hi);
+                st.support(-n, &mut s_lo);
+                (0.0, s_lo, s_hi)
+            }
+            _ => extent(small_shape.pts(), n),
+        };
         let face = (tag & !FLIP) as usize;
         let (h, ends) = match &topo {
             Some(t) => {
@@ -281,6 +298,10 @@ fn tight_axes(hv: &[DVec3], hull: &Hull, crit: ObbCriterion) -> [DVec3; 3] {
     // found, no remaining normal can.
     let mut pending: std::collections::BinaryHeap<Pending> = std::collections::BinaryHeap::new();
     let mut next = 0;
+    // The subset's extreme along the frame's first in-plane axis, carried between normals.
+    let mut small_u = 0usize;
+    // The subset's walks get their own scratch (the face stamps are sized per polytope).
+    let mut sc_small = Scratch::default();
     loop {
         let c = cheap.get(next).map(|e| e.0);
         let q = pending.peek().map(|e| e.0);
@@ -318,7 +339,14 @@ fn tight_axes(hv: &[DVec3], hull: &Hull, crit: ObbCriterion) -> [DVec3; 3] {
                 next = cheap.len();
                 continue;
             }
-            let (l1, _, hu) = lower_bound(small_shape, &frame(normals[i].0), h, crit, &mut sc);
+            let (l1, hu) = lower_bound(
+                small_shape,
+                &frame(normals[i].0),
+                h,
+                crit,
+                &mut sc_small,
+                &mut small_u,
+            );
             if less(l1, bound) {
                 pending.push(Pending(l1, i, [ends[0], ends[1], map(hu)]));
             }
@@ -326,11 +354,11 @@ fn tight_axes(hv: &[DVec3], hull: &Hull, crit: ObbCriterion) -> [DVec3; 3] {
     }
     // Scores from silhouettes are exact up to rounding; re-score on the vertices. Each of the
     // best few is refined (a refinement stops as soon as a round does not improve).
-    for (_, a) in top {
+    for &(_, a) in &top {
         consider(score_axes(hv, &a, crit), a, &mut best);
-        let r = refine(shape, a, crit, &mut sc, 2, 80);
-        consider(score_axes(hv, &r.1, crit), r.1, &mut best);
     }
+    let r = refine(shape, best.1, crit, &mut sc, 2, 80);
+    consider(score_axes(hv, &r.1, crit), r.1, &mut best);
     best.1
 }
 
@@ -399,38 +427,37 @@ fn area_bound(t: &Topo, h: f64, n: DVec3, crit: ObbCriterion) -> Score {
 /// A lower bound on the best box about `axes[0]`, of extent `h` along it, around any
 /// superset of the shape's vertices: the best rectangle of the shape's own projection.
 ///
-/// Also returns the indices (into the shape's vertices) of the vertex lowest along the axis
-/// and highest along `axes[1]`, as starting points for the exact evaluation's ascents.
+/// Also returns the index (into the shape's vertices) of the vertex highest along `axes[1]`,
+/// a starting point for the exact evaluation's ascents; `hint_u` is where the search for it
+/// starts on a polytope (and is updated to it).
 fn lower_bound(
     sh: Shape,
     axes: &[DVec3; 3],
     h: f64,
     crit: ObbCriterion,
     sc: &mut Scratch,
-) -> (Score, usize, usize) {
-    let pts = sh.pts();
+    hint_u: &mut usize,
+) -> (Score, usize) {
     let w = axes[0];
-    let (mut lo, mut iw, mut iu, mut hu) = (f64::INFINITY, 0, 0, f64::NEG_INFINITY);
-    for (i, p) in pts.iter().enumerate() {
-        let s = p.dot(w);
-        if s < lo {
-            lo = s;
-            iw = i;
+    if let Shape::Hull(t) = sh {
+        sc.hint_u = *hint_u;
+        let ok = t.silhouette_walk(w, axes[1], axes[2], sc);
+        *hint_u = sc.hint_u;
+        if ok {
+            return (calipers(&sc.hull, h, crit).0, *hint_u);
         }
+    }
+    let pts = sh.pts();
+    let (mut iu, mut hu) = (0, f64::NEG_INFINITY);
+    for (i, p) in pts.iter().enumerate() {
         let t = p.dot(axes[1]);
         if t > hu {
             hu = t;
             iu = i;
         }
     }
-    let s = match sh {
-        Shape::Hull(t) if t.silhouette(w, axes[1], axes[2], sc) => calipers(&sc.hull, h, crit).0,
-        _ => {
-            project_hull(pts, axes[1], axes[2], w, sc);
-            calipers(&sc.hull, h, crit).0
-        }
-    };
-    (s, iw, iu)
+    project_hull(pts, axes[1], axes[2], w, sc);
+    (calipers(&sc.hull, h, crit).0, iu)
 }
 
 /// The axes for a hull that is flat up to rounding (a flat set rotated, or rounded to the
