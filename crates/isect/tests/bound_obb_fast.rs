@@ -206,6 +206,57 @@ macro_rules! twin {
                 }
             }
 
+            /// The box pass's `f32` filter: many points within a few ulps of the box's faces
+            /// (each point repeated with nudges of a few `f32` ulps, so the exact pass must
+            /// choose among near-ties the `f32` values cannot order), at several magnitudes and
+            /// offsets, and a large flat set (most points on two faces: the whole-input path).
+            #[test]
+            fn near_ties_at_faces() {
+                let mut s = 99u64;
+                for case in 0..12 {
+                    let r = random_rot(&mut s);
+                    let scale = [1.0, 1e-9, 1e12, 3.0][case % 4];
+                    let off = [0.0, 1e3, -7.5e5, 1e9][case / 4 % 4];
+                    let mut a = Vec::new();
+                    for _ in 0..1500 {
+                        let u = [
+                            2.0 * lcg(&mut s) - 1.0,
+                            2.0 * lcg(&mut s) - 1.0,
+                            2.0 * lcg(&mut s) - 1.0,
+                        ];
+                        // Half the points pushed onto a face of the unit cube.
+                        let mut u = u;
+                        if lcg(&mut s) < 0.5 {
+                            let k = (lcg(&mut s) * 3.0) as usize % 3;
+                            u[k] = u[k].signum();
+                        }
+                        let w = apply(&r, u);
+                        let p = [
+                            w[0] * scale + off,
+                            w[1] * scale - off,
+                            w[2] * scale + 0.5 * off,
+                        ];
+                        let p = v(p);
+                        a.push(f(p));
+                        // Nudges of the same point by a few f32 ulps (the f32 pass's own
+                        // resolution, so its order of these can be wrong).
+                        for _ in 0..2 {
+                            let q = f(p)
+                                .map(|x| x + x.abs() * 2f64.powi(-24) * 4.0 * (lcg(&mut s) - 0.5));
+                            a.push(q);
+                        }
+                    }
+                    fast_checked(&format!("near ties {case}"), &a);
+                }
+                let flat: Vec<[f64; 3]> = (0..3000)
+                    .map(|i| {
+                        let t = lcg(&mut s);
+                        [t * 5.0, (i % 2) as f64, lcg(&mut s) * 0.5]
+                    })
+                    .collect();
+                fast_checked("two planes", &flat);
+            }
+
             /// Coordinates near the largest finite value: a contained box or `Overflow`.
             #[test]
             fn near_overflow() {

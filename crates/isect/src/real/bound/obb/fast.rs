@@ -31,35 +31,81 @@ const FAST_DIRS: [[f32; 3]; 24] = [
     [2.0, 2.0, 1.0],
 ];
 
-/// For each direction, the indices of a point with the least and the greatest projection.
+/// Points per block of the structure-of-arrays passes (a multiple of [`LANES`]).
+const BLK: usize = 32;
+/// Points per inner step of the box pass (so it vectorizes).
+const LANES: usize = 8;
+
+/// The points centred on the AABB's centre `o` and scaled by a power of two `s` to at most
+/// about 2 in magnitude, rounded to `f32`, as three coordinate arrays padded to a multiple of
+/// [`BLK`] with copies of the first point. The copy steers the fit (extremal points, face
+/// points) in both twins; exactness never rests on it alone (see [`final_box`]).
+struct Centred {
+    x: Vec<f32>,
+    y: Vec<f32>,
+    z: Vec<f32>,
+    /// Real points (the rest is padding).
+    n: usize,
+    /// Per coordinate, a bound on `|p_j − o_j|·s` (exact values) over all points.
+    qb: [f64; 3],
+    /// The copy is finite and the bounds small enough for the `f32` filter of [`final_box`].
+    ok: bool,
+}
+
+fn centred(points: &[Vec3], sc: &Scan) -> Centred {
+    let (lo64, hi64) = (d3(sc.lo), d3(sc.hi));
+    let o = r3((lo64 + hi64) * 0.5);
+    let s = pow2_scale(((hi64 - lo64) * 0.5).max_element()) as Real;
+    let s = if s.is_finite() && s > 0.0 { s } else { 1.0 };
+    let n = points.len();
+    let np = n.div_ceil(BLK) * BLK;
+    let (mut x, mut y, mut z) = (vec![0.0f32; np], vec![0.0f32; np], vec![0.0f32; np]);
+    for (((&p, xi), yi), zi) in points.iter().zip(&mut x).zip(&mut y).zip(&mut z) {
+        let q = (p - o) * s;
+        *xi = q.x as f32;
+        *yi = q.y as f32;
+        *zi = q.z as f32;
+    }
+    let (x0, y0, z0) = (x[0], y[0], z[0]);
+    x[n..].fill(x0);
+    y[n..].fill(y0);
+    z[n..].fill(z0);
+    let od = d3(o);
+    // |p_j − o_j| ≤ max(|lo_j − o_j|, |hi_j − o_j|); the f64 arithmetic here rounds by far
+    // less than the factor added.
+    let b = (lo64 - od).abs().max((hi64 - od).abs()) * (s as f64) * (1.0 + 1e-6);
+    let qb = [b.x, b.y, b.z];
+    let ok = o.is_finite() && b.is_finite() && b.max_element() < 1e30;
+    Centred { x, y, z, n, qb, ok }
+}
+
+/// For each direction, the indices of a point with the least and the greatest projection,
+/// on the centred `f32` copy.
 ///
 /// Blocks of `B` points: the projections of a block are kept, so finding the index of a new
 /// extreme is a search of one stored column (no recomputation).
 fn extreme_indices<const K: usize>(
-    points: &[Vec3],
-    sc: &Scan,
+    c: &Centred,
     dirs: &[[f32; 3]; K],
-) -> [(usize, usize); K] {
+) -> ([(usize, usize); K], [f32; K]) {
     const B: usize = 16;
     let dx: [f32; K] = core::array::from_fn(|j| dirs[j][0]);
     let dy: [f32; K] = core::array::from_fn(|j| dirs[j][1]);
     let dz: [f32; K] = core::array::from_fn(|j| dirs[j][2]);
-    // Centred on the AABB and scaled by a power of two to at most about 2 in magnitude, so
-    // the f32 projections neither overflow nor lose the shape to the offset.
-    let (lo64, hi64) = (d3(sc.lo), d3(sc.hi));
-    let o = r3((lo64 + hi64) * 0.5);
-    let s = pow2_scale(((hi64 - lo64) * 0.5).max_element()) as Real;
-    let s = if s.is_finite() { s } else { 1.0 };
     let mut lo = [f32::INFINITY; K];
     let mut hi = [f32::NEG_INFINITY; K];
     let mut out = [(0usize, 0usize); K];
     let mut buf = [[0.0f32; K]; B];
-    for (bi, block) in points.chunks(B).enumerate() {
+    let n = c.n;
+    for (bi, ((bx, by), bz)) in c.x[..n]
+        .chunks(B)
+        .zip(c.y[..n].chunks(B))
+        .zip(c.z[..n].chunks(B))
+        .enumerate()
+    {
         let mut blo = [f32::INFINITY; K];
         let mut bhi = [f32::NEG_INFINITY; K];
-        for (row, &p) in buf.iter_mut().zip(block) {
-            let q = (p - o) * s;
-            let (x, y, z) = (q.x as f32, q.y as f32, q.z as f32);
+        for (row, ((&x, &y), &z)) in buf.iter_mut().zip(bx.iter().zip(by).zip(bz)) {
             for j in 0..K {
                 let s = dx[j] * x + dy[j] * y + dz[j] * z;
                 row[j] = s;
@@ -74,7 +120,7 @@ fn extreme_indices<const K: usize>(
         if !any {
             continue;
         }
-        let rows = &buf[..block.len()];
+        let rows = &buf[..bx.len()];
         for j in 0..K {
             if blo[j] < lo[j] {
                 lo[j] = blo[j];
@@ -90,7 +136,113 @@ fn extreme_indices<const K: usize>(
             }
         }
     }
-    out
+    (out, core::array::from_fn(|j| hi[j] - lo[j]))
+}
+
+/// The exact box with (re-orthonormalized) `axes` around all `points`, as [`finalize`]
+/// gives it, from one `f32` pass over the centred copy and an exact pass over only the
+/// points that can be extreme.
+///
+/// The `f32` pass computes `f = Σ_j q_j·a_j` (`q` the centred copy, `a` the stored axis
+/// rounded to `f32`); against the exact `t = Σ_j (p_j − o_j)·s·a_j` its error is at most
+/// `e = 8u·Σ_j qb_j|a_j| + 2⁻¹⁴⁰` (`u = 2⁻²⁴`: the rounding of `q`, of `a` and of the three
+/// products and two sums, and a few subnormal steps). With `F` the largest `f`, every point
+/// whose `f` is below `F − 2e` has `t < F − e ≤ t_y` for the point `y` that gave `F`, so it
+/// lies strictly inside along that axis of any box that contains `y`. The points within `2e`
+/// of either end along some axis (found per block of [`BLK`], so a block is searched only when
+/// its own extremes are that close) go to [`finalize`] (exact for the points it is given, on the
+/// same stored axes and the whole input's scan); the box then contains every point. When the
+/// copy is unusable, or more than half the points are that close (flat sets along an axis),
+/// the points go to [`finalize`] whole.
+fn final_box(
+    points: &[Vec3],
+    sc: &Scan,
+    c: &Centred,
+    axes: [DVec3; 3],
+    blk: &mut Vec<[f32; 6]>,
+    cand: &mut Vec<usize>,
+) -> Result<Final, BoundError> {
+    if !c.ok {
+        return finalize(points, sc, axes);
+    }
+    let ax = orthonormalize(axes);
+    let stored = [r3(ax[0]), r3(ax[1]), r3(ax[2])];
+    let a: [[f32; 3]; 3] = core::array::from_fn(|k| {
+        let v = d3(stored[k]);
+        [v.x as f32, v.y as f32, v.z as f32]
+    });
+    let np = c.x.len();
+    blk.clear();
+    let (mut glo, mut ghi) = ([f32::INFINITY; 3], [f32::NEG_INFINITY; 3]);
+    for b in 0..np / BLK {
+        let mut lo = [[f32::INFINITY; LANES]; 3];
+        let mut hi = [[f32::NEG_INFINITY; LANES]; 3];
+        for t in (b * BLK..(b + 1) * BLK).step_by(LANES) {
+            let xs: &[f32; LANES] = c.x[t..t + LANES].try_into().unwrap_or(&[0.0; LANES]);
+            let ys: &[f32; LANES] = c.y[t..t + LANES].try_into().unwrap_or(&[0.0; LANES]);
+            let zs: &[f32; LANES] = c.z[t..t + LANES].try_into().unwrap_or(&[0.0; LANES]);
+            for k in 0..3 {
+                for l in 0..LANES {
+                    let s = a[k][0] * xs[l] + a[k][1] * ys[l] + a[k][2] * zs[l];
+                    lo[k][l] = if s < lo[k][l] { s } else { lo[k][l] };
+                    hi[k][l] = if s > hi[k][l] { s } else { hi[k][l] };
+                }
+            }
+        }
+        let mut e = [0.0f32; 6];
+        for k in 0..3 {
+            e[k] = lo[k].iter().copied().fold(f32::INFINITY, f32::min);
+            e[3 + k] = hi[k].iter().copied().fold(f32::NEG_INFINITY, f32::max);
+            glo[k] = glo[k].min(e[k]);
+            ghi[k] = ghi[k].max(e[3 + k]);
+        }
+        blk.push(e);
+    }
+    // Thresholds: a point is a candidate when some f is at most tlo or at least thi.
+    let mut tlo = [0.0f64; 3];
+    let mut thi = [0.0f64; 3];
+    for k in 0..3 {
+        let e = 8.0
+            * (f32::EPSILON as f64 * 0.5)
+            * (c.qb[0] * (a[k][0] as f64).abs()
+                + c.qb[1] * (a[k][1] as f64).abs()
+                + c.qb[2] * (a[k][2] as f64).abs())
+            + 2f64.powi(-140);
+        tlo[k] = glo[k] as f64 + 2.0 * e;
+        thi[k] = ghi[k] as f64 - 2.0 * e;
+    }
+    cand.clear();
+    let n = c.n;
+    let limit = n / 2;
+    for (b, e) in blk.iter().enumerate() {
+        let near = (0..3).any(|k| (e[k] as f64) <= tlo[k] || (e[3 + k] as f64) >= thi[k]);
+        if !near {
+            continue;
+        }
+        for i in b * BLK..((b + 1) * BLK).min(n) {
+            let (x, y, z) = (c.x[i], c.y[i], c.z[i]);
+            let hit = (0..3).any(|k| {
+                let s = (a[k][0] * x + a[k][1] * y + a[k][2] * z) as f64;
+                s <= tlo[k] || s >= thi[k]
+            });
+            if hit {
+                cand.push(i);
+            }
+        }
+        if cand.len() > limit {
+            return finalize(points, sc, axes);
+        }
+    }
+    if cand.is_empty() {
+        return finalize(points, sc, axes);
+    }
+    let sub: Vec<Vec3> = cand.iter().map(|&i| points[i]).collect();
+    let mut f = finalize(&sub, sc, axes)?;
+    for k in 0..3 {
+        f.lo_idx[k] = cand[f.lo_idx[k]];
+        f.hi_idx[k] = cand[f.hi_idx[k]];
+    }
+    Ok(f)
 }
 
 /// Work counter for the refinement: each rotation step costs the number of points it
@@ -143,43 +295,53 @@ fn descend_budget(
     (best, axes)
 }
 
-/// Turns every refinement may take, whatever the input's size.
-const BASE_TURNS: usize = 20;
-/// One more turn per this many input points, up to [`MAX_EXTRA_TURNS`] more.
-const POINTS_PER_TURN: usize = 64;
-/// The most turns added for large inputs.
-const MAX_EXTRA_TURNS: usize = 40;
+/// One turn of the refinement's budget per this many input points ...
+const POINTS_PER_TURN: usize = 48;
+/// ... but never fewer turns than this ...
+const MIN_TURNS: usize = 16;
+/// ... nor more.
+const MAX_TURNS: usize = 48;
 /// Seeds descended from (the best after their first turn).
-const DESCENTS: usize = 3;
+const DESCENTS: usize = 2;
 /// Rounds of "add the points on the box's faces to the subset, refine again".
 const ROUNDS: usize = 2;
+/// Sampled directions of least width used as seed normals.
+const THIN_SEEDS: usize = 6;
 
-/// The default fast OBB: DiTO seeds turned and refined on an extremal subset, then corrected
-/// by passes over all points (RTR4 §22.3.4).
+/// The default fast OBB: seeds turned and refined on an extremal subset, then corrected by
+/// passes over all points (RTR4 §22.3.4).
 ///
-/// 1. One pass finds the points extreme along 24 fixed directions (the 26-DOP's 13 and 11
-///    more), in `f32` on centred coordinates in both twins (the choice of points only steers
-///    the fit).
-/// 2. Seeds: one frame per triangle of DiTO's ditetrahedron (its normal, as scored by the
-///    best of its edge frames) and the world axes. Each seed is turned exactly about its
-///    normal (rotating calipers on the subset projected along it); the best few turned seeds
-///    are refined by coordinate descent, each step the exact best rotation about one box axis.
-/// 3. A pass over all points finds the points on the box's six faces; any that were not in
-///    the subset join it and the refinement runs again (at most [`ROUNDS`] times).
-/// 4. The final exact pass, and the AABB if its area is smaller.
+/// 1. The scan (AABB, non-finite check); one pass writes a centred, power-of-two-scaled `f32`
+///    copy of the points; one pass over the copy finds the points extreme along 24 fixed
+///    directions (the 26-DOP's 13 and 11 more) and the width along each.
+/// 2. Seeds: one frame per triangle of DiTO's ditetrahedron (its normal, ranked by the best of
+///    its edge frames), interleaved with the [`THIN_SEEDS`] sampled directions of least width
+///    as normals (none when the extremal points are collinear). With `T = clamp(n / 48, 16, 48)` turns allowed (`n`
+///    the number of points), the first `max(2, T/2)` of those and the world axes are turned exactly about their
+///    normal (rotating calipers on the subset projected along it); the best [`DESCENTS`] turned
+///    seeds are refined by coordinate descent, each step the exact best rotation about one box
+///    axis, with what is left of the budget.
+/// 3. A box pass over all points ([`final_box`]: `f32` on the copy, then exact on the few
+///    points that can be extreme) gives the points on the box's six faces; any that were not in
+///    the subset join it and the refinement runs again, at most [`ROUNDS`] times (and no
+///    further box pass when the axes did not change).
+/// 4. The AABB instead, if its area is smaller.
 ///
-/// Linear time: a fixed number of passes over the input (the scan, the extremal pass, and at
-/// most `1 + ROUNDS` box passes), plus a refinement on a subset of at most 60 points that
-/// takes at most `20 + min(n/64, 40)` turns (and never fewer than two per descent and
-/// round), so its cost is a fixed amount on small inputs and a small fraction of the passes'
-/// on large ones; nothing in it depends on the particular input beyond its size.
-/// Approximate fit: on the shared meshes the surface area averages within about 1% of the
-/// tightest box found by any method here (see the `bound_obb` bench); containment exact.
+/// Linear time: the scan, the copy, the extremal pass and at most `1 + ROUNDS` box passes,
+/// plus a refinement of at most 48 turns (and two per round at least) on a subset of at most
+/// 60 points; nothing depends on the input beyond its size and its points.
+/// Approximate fit. Measured on the 17 shared meshes (each as supplied and under the 16
+/// rotations of the peer comparison, `f64` twin, surface area over the least found by `tight`,
+/// `dito26` and this method): mean 1.0066, worst 1.082 (suzanne). Under other random
+/// rotations suzanne's worst seen is 1.167, a local minimum of the descent: no bound is
+/// claimed. Containment is exact (module docs).
 /// Degenerate input (one point, collinear, flat) comes out as for [`dito26`], refined.
 pub fn fast(points: &[Vec3]) -> Result<Obb, BoundError> {
     let sc = scan(points)?;
     let crit = ObbCriterion::Area;
-    let ex = extreme_indices(points, &sc, &FAST_DIRS);
+    let n = points.len();
+    let cen = centred(points, &sc);
+    let (ex, width) = extreme_indices(&cen, &FAST_DIRS);
     let mut idx: Vec<usize> = ex.iter().flat_map(|&(a, b)| [a, b]).collect();
     let sel26: Vec<DVec3> = idx[..26].iter().map(|&i| d3(points[i])).collect();
     let aabb_len = d3(sc.hi) - d3(sc.lo);
@@ -187,40 +349,68 @@ pub fn fast(points: &[Vec3]) -> Result<Obb, BoundError> {
     idx.sort_unstable();
     idx.dedup();
     let mut subset: Vec<DVec3> = idx.iter().map(|&i| d3(points[i])).collect();
+    // Collinear extremal points: the box along their line is the answer to refine, and the thin
+    // directions (any normal to the line is one) would only tie with it.
+    let mut line = false;
     match dito_axes_all(&sel26, aabb_len, crit, Some(&mut cands)) {
         DitoAxes::Aabb => return aabb_box(points, &sc),
         DitoAxes::Line(u) => {
             let v = any_perp(u);
             cands.push((score_of(aabb_len, crit), [u, v, u.cross(v)]));
+            line = true;
         }
         DitoAxes::Box(_) => {}
     }
-    // One seed per DiTO triangle (its normal; the in-plane turn below subsumes the three edge
-    // frames), scored by its best frame; then the world axes.
-    let mut seeds: Vec<(Score, [DVec3; 3])> = Vec::new();
+    let mut dito: Vec<(Score, [DVec3; 3])> = Vec::new();
     for c in &cands {
-        match seeds.last_mut() {
+        match dito.last_mut() {
             Some(l) if l.1[1] == c.1[1] => {
                 if less(c.0, l.0) {
                     *l = *c;
                 }
             }
-            _ => seeds.push(*c),
+            _ => dito.push(*c),
         }
     }
-    seeds.sort_by(|a, b| a.0 .0.total_cmp(&b.0 .0));
-    seeds.push((score_of(aabb_len, crit), [DVec3::X, DVec3::Y, DVec3::Z]));
-    seeds.push((score_of(aabb_len, crit), [DVec3::Y, DVec3::Z, DVec3::X]));
-    seeds.push((score_of(aabb_len, crit), [DVec3::Z, DVec3::X, DVec3::Y]));
-    // Turns (exact rotations about one axis on the subset) allowed: a few, plus one per
-    // `POINTS_PER_TURN` input points, so the refinement's cost is a bounded fraction of the passes.
-    let total = BASE_TURNS + (points.len() / POINTS_PER_TURN).min(MAX_EXTRA_TURNS);
+    dito.sort_by(|a, b| a.0 .0.total_cmp(&b.0 .0));
+    // The thinnest of the sampled directions as normals.
+    let mut order: Vec<(f32, usize)> = (0..FAST_DIRS.len())
+        .map(|j| {
+            let d = FAST_DIRS[j];
+            (
+                width[j] / (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt(),
+                j,
+            )
+        })
+        .collect();
+    order.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let thin: Vec<(Score, [DVec3; 3])> = order
+        .iter()
+        .take(if line { 0 } else { THIN_SEEDS })
+        .map(|&(_, j)| {
+            let d = FAST_DIRS[j];
+            let w = DVec3::new(d[0] as f64, d[1] as f64, d[2] as f64).normalize();
+            let u = any_perp(w);
+            (score_of(aabb_len, crit), [u, w, w.cross(u)])
+        })
+        .collect();
+    let mut seeds: Vec<(Score, [DVec3; 3])> = Vec::new();
+    for i in 0..dito.len().max(thin.len()) {
+        seeds.extend(dito.get(i));
+        seeds.extend(thin.get(i));
+    }
+
+    let total = (n / POINTS_PER_TURN).clamp(MIN_TURNS, MAX_TURNS);
     let reserve = 2 * ROUNDS;
     let mut scratch = Scratch::default();
     let mut budget = Budget {
         left: total as isize,
     };
-    // Each seed: the best turn about its normal.
+    seeds.truncate((total / 2).max(2));
+    // The world axes always (input already aligned: a flat set's normal, an AABB-like box).
+    seeds.push((score_of(aabb_len, crit), [DVec3::X, DVec3::Y, DVec3::Z]));
+    seeds.push((score_of(aabb_len, crit), [DVec3::Y, DVec3::Z, DVec3::X]));
+    seeds.push((score_of(aabb_len, crit), [DVec3::Z, DVec3::X, DVec3::Y]));
     let mut turned: Vec<(Score, [DVec3; 3])> = Vec::new();
     for s in &seeds {
         budget.take(1);
@@ -250,7 +440,10 @@ pub fn fast(points: &[Vec3]) -> Result<Obb, BoundError> {
         Some(b) => b,
         None => return aabb_box(points, &sc),
     };
-    let mut f = finalize(points, &sc, axes)?;
+    let mut blk = Vec::new();
+    let mut cand = Vec::new();
+    let mut fin = |axes: [DVec3; 3]| final_box(points, &sc, &cen, axes, &mut blk, &mut cand);
+    let mut f = fin(axes)?;
     for _ in 0..ROUNDS {
         let mut added = false;
         for &i in f.lo_idx.iter().chain(f.hi_idx.iter()) {
@@ -268,8 +461,11 @@ pub fn fast(points: &[Vec3]) -> Result<Obb, BoundError> {
         };
         let (_, a) = descend_budget(&subset, axes, crit, &mut scratch, &mut b, 0);
         budget.left = b.left;
+        if a == orthonormalize(axes) {
+            break;
+        }
         axes = a;
-        let g = finalize(points, &sc, axes)?;
+        let g = fin(axes)?;
         if less(score_of(g.len, crit), score_of(f.len, crit)) {
             f = g;
         }
