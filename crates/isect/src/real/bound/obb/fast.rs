@@ -152,8 +152,8 @@ fn extreme_indices<const K: usize>(
 /// of either end along some axis (found per block of [`BLK`], so a block is searched only when
 /// its own extremes are that close) go to [`finalize`] (exact for the points it is given, on the
 /// same stored axes and the whole input's scan); the box then contains every point. When the
-/// copy is unusable, or more than half the points are that close (flat sets along an axis),
-/// the points go to [`finalize`] whole.
+/// copy is unusable, an axis is flat to within `4e`, or more than half the points are that
+/// close, the points go to [`finalize`] whole.
 fn final_box(
     points: &[Vec3],
     sc: &Scan,
@@ -210,6 +210,10 @@ fn final_box(
             + 2f64.powi(-140);
         tlo[k] = glo[k] as f64 + 2.0 * e;
         thi[k] = ghi[k] as f64 - 2.0 * e;
+        // Flat along this axis: every point would be a candidate.
+        if tlo[k] >= thi[k] {
+            return finalize(points, sc, axes);
+        }
     }
     cand.clear();
     let n = c.n;
@@ -296,11 +300,11 @@ fn descend_budget(
 }
 
 /// One turn of the refinement's budget per this many input points ...
-const POINTS_PER_TURN: usize = 48;
+const POINTS_PER_TURN: usize = 96;
 /// ... but never fewer turns than this ...
 const MIN_TURNS: usize = 16;
 /// ... nor more.
-const MAX_TURNS: usize = 48;
+const MAX_TURNS: usize = 40;
 /// Seeds descended from (the best after their first turn).
 const DESCENTS: usize = 2;
 /// Rounds of "add the points on the box's faces to the subset, refine again".
@@ -316,11 +320,12 @@ const THIN_SEEDS: usize = 6;
 ///    directions (the 26-DOP's 13 and 11 more) and the width along each.
 /// 2. Seeds: one frame per triangle of DiTO's ditetrahedron (its normal, ranked by the best of
 ///    its edge frames), interleaved with the [`THIN_SEEDS`] sampled directions of least width
-///    as normals (none when the extremal points are collinear). With `T = clamp(n / 48, 16, 48)` turns allowed (`n`
-///    the number of points), the first `max(2, T/2)` of those and the world axes are turned exactly about their
-///    normal (rotating calipers on the subset projected along it); the best [`DESCENTS`] turned
-///    seeds are refined by coordinate descent, each step the exact best rotation about one box
-///    axis, with what is left of the budget.
+///    as normals (none when the extremal points are collinear). With
+///    `T = clamp(n / 96, 16, 40)` turns allowed (`n` the number of points), the first
+///    `max(2, T/2)` of those, and the world axes, are turned exactly about their normal
+///    (rotating calipers on the subset projected along it); the best [`DESCENTS`] turned seeds
+///    are refined by coordinate descent, each step the exact best rotation about one box axis,
+///    with what is left of the budget.
 /// 3. A box pass over all points ([`final_box`]: `f32` on the copy, then exact on the few
 ///    points that can be extreme) gives the points on the box's six faces; any that were not in
 ///    the subset join it and the refinement runs again, at most [`ROUNDS`] times (and no
@@ -328,11 +333,11 @@ const THIN_SEEDS: usize = 6;
 /// 4. The AABB instead, if its area is smaller.
 ///
 /// Linear time: the scan, the copy, the extremal pass and at most `1 + ROUNDS` box passes,
-/// plus a refinement of at most 48 turns (and two per round at least) on a subset of at most
+/// plus a refinement of at most 40 turns (and two per round at least) on a subset of at most
 /// 60 points; nothing depends on the input beyond its size and its points.
 /// Approximate fit. Measured on the 17 shared meshes (each as supplied and under the 16
 /// rotations of the peer comparison, `f64` twin, surface area over the least found by `tight`,
-/// `dito26` and this method): mean 1.0066, worst 1.082 (suzanne). Under other random
+/// `dito26` and this method): mean 1.0074, worst 1.0986 (suzanne). Under other random
 /// rotations suzanne's worst seen is 1.167, a local minimum of the descent: no bound is
 /// claimed. Containment is exact (module docs).
 /// Degenerate input (one point, collinear, flat) comes out as for [`dito26`], refined.
