@@ -9,6 +9,8 @@
 //! `ISECT_BENCH_MESH` keeps the meshes whose name contains it; `ISECT_BENCH_METHODS` (comma
 //! separated, e.g. `welzl_f64,fast_f64`) keeps those rows.
 
+#[path = "common_mesh.rs"]
+mod common_mesh;
 #[path = "../tests/support/mesh_files.rs"]
 mod mesh_files;
 
@@ -25,29 +27,12 @@ fn rotations(n: usize) -> Vec<[[f64; 3]; 3]> {
             let (u1, u2, u3): (f64, f64, f64) = (rng.gen(), rng.gen(), rng.gen());
             let tau = std::f64::consts::TAU;
             let (a, b) = ((1.0 - u1).sqrt(), u1.sqrt());
-            let (w, x, y, z) = (
+            common_mesh::quat_matrix([
                 a * (tau * u2).sin(),
                 a * (tau * u2).cos(),
                 b * (tau * u3).sin(),
                 b * (tau * u3).cos(),
-            );
-            [
-                [
-                    1.0 - 2.0 * (y * y + z * z),
-                    2.0 * (x * y - w * z),
-                    2.0 * (x * z + w * y),
-                ],
-                [
-                    2.0 * (x * y + w * z),
-                    1.0 - 2.0 * (x * x + z * z),
-                    2.0 * (y * z - w * x),
-                ],
-                [
-                    2.0 * (x * z - w * y),
-                    2.0 * (y * z + w * x),
-                    1.0 - 2.0 * (x * x + y * y),
-                ],
-            ]
+            ])
         })
         .collect()
 }

@@ -265,8 +265,7 @@ impl Budget {
     }
 }
 
-/// Coordinate descent over rotations about the box's own axes on `pts` (each step exact by
-/// [`rotate_about`]), until no axis improves or the budget is spent.
+/// [`descend_while`] on `pts`, one budget unit per turn.
 fn descend_budget(
     pts: &[DVec3],
     axes: [DVec3; 3],
@@ -275,28 +274,7 @@ fn descend_budget(
     budget: &mut Budget,
     first: usize,
 ) -> (Score, [DVec3; 3]) {
-    let mut axes = orthonormalize(axes);
-    let mut best = score_axes(pts, &axes, crit);
-    let mut stale = 0;
-    let mut k = first;
-    // Starting past axis 0 means the box is already optimal about it.
-    let mut need = if first == 0 { 3 } else { 2 };
-    while budget.take(1) {
-        let (s, a) = rotate_about(Shape::Points(pts), &axes, k, crit, sc);
-        if improves(s, best) {
-            best = s;
-            axes = orthonormalize(a);
-            stale = 0;
-            need = 2;
-        } else {
-            stale += 1;
-            if stale >= need {
-                break;
-            }
-        }
-        k = (k + 1) % 3;
-    }
-    (best, axes)
+    descend_while(Shape::Points(pts), axes, crit, sc, first, || budget.take(1))
 }
 
 /// One turn of the refinement's budget per this many input points ...

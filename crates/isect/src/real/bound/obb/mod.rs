@@ -1074,17 +1074,32 @@ fn calipers(p: &[[f64; 2]], h: f64, crit: ObbCriterion) -> (Score, [f64; 2]) {
         }
         let a = dot(p[jmax], e) - dot(p[jmin], e);
         let b = dot(p[kn], nrm) - dot(p[i], nrm);
-        // Volume: skip the square root unless this edge can be the best.
-        if matches!(crit, ObbCriterion::Volume) && a * b / l2 * h > best.0 .0 {
-            continue;
-        }
-        let l = l2.sqrt();
-        let s = score_of(DVec3::new(a / l, b / l, h), crit);
-        if less(s, best.0) {
-            best = (s, [e[0] / l, e[1] / l]);
-        }
+        consider_edge(&mut best, a, b, l2, e, h, crit);
     }
     best
+}
+
+/// The rectangle on edge direction `e` (`l2 = |e|²`) with unnormalized sides `a·|e|` along it and
+/// `b·|e|` across it, the box's height `h`: kept in `best` when it scores lower. For the volume
+/// the square root is skipped unless this edge can be the best.
+#[inline(always)]
+fn consider_edge(
+    best: &mut (Score, [f64; 2]),
+    a: f64,
+    b: f64,
+    l2: f64,
+    e: [f64; 2],
+    h: f64,
+    crit: ObbCriterion,
+) {
+    if matches!(crit, ObbCriterion::Volume) && a * b / l2 * h > best.0 .0 {
+        return;
+    }
+    let l = l2.sqrt();
+    let s = score_of(DVec3::new(a / l, b / l, h), crit);
+    if less(s, best.0) {
+        *best = (s, [e[0] / l, e[1] / l]);
+    }
 }
 
 /// Polygons up to this many vertices go to [`calipers_small`].
@@ -1121,14 +1136,7 @@ fn calipers_small(p: &[[f64; 2]], h: f64, crit: ObbCriterion) -> (Score, [f64; 2
         }
         let a = hi - lo;
         let b = top - (ys[i] * e[0] - xs[i] * e[1]);
-        if matches!(crit, ObbCriterion::Volume) && a * b / l2 * h > best.0 .0 {
-            continue;
-        }
-        let l = l2.sqrt();
-        let s = score_of(DVec3::new(a / l, b / l, h), crit);
-        if less(s, best.0) {
-            best = (s, [e[0] / l, e[1] / l]);
-        }
+        consider_edge(&mut best, a, b, l2, e, h, crit);
     }
     best
 }
@@ -1605,7 +1613,7 @@ fn rotate_about_below(
 }
 
 /// Coordinate descent over rotations about the box's own axes, each step exact (calipers),
-/// until no axis improves.
+/// until no axis improves or `max_steps` steps are taken.
 fn descend(
     sh: Shape,
     axes: [DVec3; 3],
@@ -1613,14 +1621,34 @@ fn descend(
     sc: &mut Scratch,
     max_steps: usize,
 ) -> (Score, [DVec3; 3]) {
+    let mut left = max_steps;
+    descend_while(sh, axes, crit, sc, 0, || {
+        let go = left > 0;
+        left = left.saturating_sub(1);
+        go
+    })
+}
+
+/// [`descend`] starting with the turn about axis `first`, taking a step only while `step()`
+/// allows one (it is asked before each step). Starting past axis 0 means the box is already
+/// optimal about axis 0.
+fn descend_while(
+    sh: Shape,
+    axes: [DVec3; 3],
+    crit: ObbCriterion,
+    sc: &mut Scratch,
+    first: usize,
+    mut step: impl FnMut() -> bool,
+) -> (Score, [DVec3; 3]) {
     let mut axes = orthonormalize(axes);
     let mut best = score_axes(sh.pts(), &axes, crit);
     let mut stale = 0;
-    let mut k = 0;
-    // Until one step has improved, all three axes must be tried; after that, a step leaves
-    // the box optimal about its axis, so two failures in a row mean all three are.
-    let mut need = 3;
-    for _ in 0..max_steps {
+    let mut k = first;
+    // Until one step has improved, all three axes must be tried (two when axis 0 is known
+    // optimal); after that, a step leaves the box optimal about its axis, so two failures in a
+    // row mean all three are.
+    let mut need = if first == 0 { 3 } else { 2 };
+    while step() {
         let (s, a) = rotate_about(sh, &axes, k, crit, sc);
         if improves(s, best) {
             best = s;
