@@ -80,22 +80,25 @@ fn centred(points: &[Vec3], sc: &Scan) -> Centred {
 }
 
 /// For each direction, the indices of a point with the least and the greatest projection,
-/// on the centred `f32` copy.
+/// on the centred `f32` copy (the first such point on ties).
 ///
-/// Blocks of `B` points: the projections of a block are kept, so finding the index of a new
-/// extreme is a search of one stored column (no recomputation).
+/// Blocks of `B` points: the main loop keeps, per direction, the running extremes and the
+/// block that first reached each (branch-free selects, so it vectorizes whatever the order of
+/// the points: a mesh's vertices often come sorted along some axis, which moves an extreme in
+/// nearly every block); each recorded block is searched once at the end, recomputing the same
+/// `f32` expression, so the value found is the one recorded.
 fn extreme_indices<const K: usize>(
     c: &Centred,
     dirs: &[[f32; 3]; K],
 ) -> ([(usize, usize); K], [f32; K]) {
-    const B: usize = 16;
+    const B: usize = 32;
     let dx: [f32; K] = core::array::from_fn(|j| dirs[j][0]);
     let dy: [f32; K] = core::array::from_fn(|j| dirs[j][1]);
     let dz: [f32; K] = core::array::from_fn(|j| dirs[j][2]);
     let mut lo = [f32::INFINITY; K];
     let mut hi = [f32::NEG_INFINITY; K];
-    let mut out = [(0usize, 0usize); K];
-    let mut buf = [[0.0f32; K]; B];
+    let mut lob = [0u32; K];
+    let mut hib = [0u32; K];
     let n = c.n;
     for (bi, ((bx, by), bz)) in c.x[..n]
         .chunks(B)
@@ -105,37 +108,30 @@ fn extreme_indices<const K: usize>(
     {
         let mut blo = [f32::INFINITY; K];
         let mut bhi = [f32::NEG_INFINITY; K];
-        for (row, ((&x, &y), &z)) in buf.iter_mut().zip(bx.iter().zip(by).zip(bz)) {
+        for ((&x, &y), &z) in bx.iter().zip(by).zip(bz) {
             for j in 0..K {
                 let s = dx[j] * x + dy[j] * y + dz[j] * z;
-                row[j] = s;
                 blo[j] = if s < blo[j] { s } else { blo[j] };
                 bhi[j] = if s > bhi[j] { s } else { bhi[j] };
             }
         }
-        let mut any = false;
+        let b = bi as u32;
         for j in 0..K {
-            any |= (blo[j] < lo[j]) | (bhi[j] > hi[j]);
-        }
-        if !any {
-            continue;
-        }
-        let rows = &buf[..bx.len()];
-        for j in 0..K {
-            if blo[j] < lo[j] {
-                lo[j] = blo[j];
-                if let Some(r) = rows.iter().position(|row| row[j] == blo[j]) {
-                    out[j].0 = bi * B + r;
-                }
-            }
-            if bhi[j] > hi[j] {
-                hi[j] = bhi[j];
-                if let Some(r) = rows.iter().position(|row| row[j] == bhi[j]) {
-                    out[j].1 = bi * B + r;
-                }
-            }
+            let (nl, nh) = (blo[j] < lo[j], bhi[j] > hi[j]);
+            lob[j] = if nl { b } else { lob[j] };
+            hib[j] = if nh { b } else { hib[j] };
+            lo[j] = if nl { blo[j] } else { lo[j] };
+            hi[j] = if nh { bhi[j] } else { hi[j] };
         }
     }
+    let find = |j: usize, b: u32, v: f32| -> usize {
+        let start = b as usize * B;
+        let end = (start + B).min(n);
+        (start..end)
+            .find(|&i| dx[j] * c.x[i] + dy[j] * c.y[i] + dz[j] * c.z[i] == v)
+            .unwrap_or(start)
+    };
+    let out = core::array::from_fn(|j| (find(j, lob[j], lo[j]), find(j, hib[j], hi[j])));
     (out, core::array::from_fn(|j| hi[j] - lo[j]))
 }
 

@@ -247,8 +247,12 @@ fn round_up(x: f64) -> Real {
 }
 
 /// Running extremes of the projections `s = R (p − o)` over blocks of points, with the index
-/// of a point at each end: a block is searched for the index only when its own extremes beat
-/// the running ones (rare after the first blocks), so the inner loop is branch-free.
+/// of the first point at each end.
+///
+/// The main loop keeps, per axis, the running extremes and the block that first reached each
+/// (branch-free selects: the vertices of a mesh often come sorted along some axis, which moves
+/// an extreme in nearly every block); the recorded blocks are searched once at the end, by the
+/// same expression, so the value found is the one recorded.
 fn project_extremes(
     points: &[Vec3],
     o: Vec3,
@@ -261,8 +265,8 @@ fn project_extremes(
         let d = p - o;
         rx * d.x + ry * d.y + rz * d.z
     };
-    let mut lo_idx = [0usize; 3];
-    let mut hi_idx = [0usize; 3];
+    let mut lob = [0usize; 3];
+    let mut hib = [0usize; 3];
     let mut vlo = Vec3::splat(Real::INFINITY);
     let mut vhi = Vec3::splat(Real::NEG_INFINITY);
     const B: usize = 64;
@@ -274,23 +278,23 @@ fn project_extremes(
             blo = blo.min(s);
             bhi = bhi.max(s);
         }
-        if blo.cmplt(vlo).any() || bhi.cmpgt(vhi).any() {
-            for k in 0..3 {
-                if blo[k] < vlo[k] {
-                    vlo[k] = blo[k];
-                    if let Some(i) = block.iter().position(|&p| proj(p)[k] == blo[k]) {
-                        lo_idx[k] = bi * B + i;
-                    }
-                }
-                if bhi[k] > vhi[k] {
-                    vhi[k] = bhi[k];
-                    if let Some(i) = block.iter().position(|&p| proj(p)[k] == bhi[k]) {
-                        hi_idx[k] = bi * B + i;
-                    }
-                }
-            }
+        for k in 0..3 {
+            let (nl, nh) = (blo[k] < vlo[k], bhi[k] > vhi[k]);
+            lob[k] = if nl { bi } else { lob[k] };
+            hib[k] = if nh { bi } else { hib[k] };
         }
+        vlo = Vec3::select(blo.cmplt(vlo), blo, vlo);
+        vhi = Vec3::select(bhi.cmpgt(vhi), bhi, vhi);
     }
+    let find = |k: usize, b: usize, v: Real| -> usize {
+        let start = b * B;
+        let end = (start + B).min(points.len());
+        (start..end)
+            .find(|&i| proj(points[i])[k] == v)
+            .unwrap_or(start)
+    };
+    let lo_idx = core::array::from_fn(|k| find(k, lob[k], vlo[k]));
+    let hi_idx = core::array::from_fn(|k| find(k, hib[k], vhi[k]));
     (vlo, vhi, lo_idx, hi_idx)
 }
 
@@ -661,16 +665,19 @@ fn hull_surface_axes(hull: &Hull) -> Option<[DVec3; 3]> {
 // =============================================================================================
 // Extremal points.
 
-/// For each of `K` directions, the indices of a point with the least and the greatest
-/// projection. Structure-of-arrays over the directions so the inner loop vectorizes; blocks
-/// of points are searched for an index only when they hold a new extreme.
+/// For each of `K` directions, the indices of the first point with the least and the first
+/// with the greatest projection. Structure-of-arrays over the directions so the inner loop
+/// vectorizes; the main loop records, per direction, the block that first reached each
+/// extreme (branch-free, whatever the order of the points), and each recorded block is
+/// searched once at the end by the same expression.
 fn extremes<const K: usize>(points: &[Vec3], dirs: &[[Real; 3]; K]) -> [(usize, usize); K] {
     let dx: [Real; K] = core::array::from_fn(|j| dirs[j][0]);
     let dy: [Real; K] = core::array::from_fn(|j| dirs[j][1]);
     let dz: [Real; K] = core::array::from_fn(|j| dirs[j][2]);
     let mut lo = [Real::INFINITY; K];
     let mut hi = [Real::NEG_INFINITY; K];
-    let mut out = [(0usize, 0usize); K];
+    let mut lob = [0usize; K];
+    let mut hib = [0usize; K];
     let proj = |p: Vec3, j: usize| dx[j] * p.x + dy[j] * p.y + dz[j] * p.z;
     const B: usize = 64;
     for (bi, block) in points.chunks(B).enumerate() {
@@ -684,29 +691,22 @@ fn extremes<const K: usize>(points: &[Vec3], dirs: &[[Real; 3]; K]) -> [(usize, 
                 bhi[j] = if s > bhi[j] { s } else { bhi[j] };
             }
         }
-        let mut any = false;
         for j in 0..K {
-            any |= (blo[j] < lo[j]) | (bhi[j] > hi[j]);
-        }
-        if !any {
-            continue;
-        }
-        for j in 0..K {
-            if blo[j] < lo[j] {
-                lo[j] = blo[j];
-                if let Some(i) = block.iter().position(|&p| proj(p, j) == blo[j]) {
-                    out[j].0 = bi * B + i;
-                }
-            }
-            if bhi[j] > hi[j] {
-                hi[j] = bhi[j];
-                if let Some(i) = block.iter().position(|&p| proj(p, j) == bhi[j]) {
-                    out[j].1 = bi * B + i;
-                }
-            }
+            let (nl, nh) = (blo[j] < lo[j], bhi[j] > hi[j]);
+            lob[j] = if nl { bi } else { lob[j] };
+            hib[j] = if nh { bi } else { hib[j] };
+            lo[j] = if nl { blo[j] } else { lo[j] };
+            hi[j] = if nh { bhi[j] } else { hi[j] };
         }
     }
-    out
+    let find = |j: usize, b: usize, v: Real| -> usize {
+        let start = b * B;
+        let end = (start + B).min(points.len());
+        (start..end)
+            .find(|&i| proj(points[i], j) == v)
+            .unwrap_or(start)
+    };
+    core::array::from_fn(|j| (find(j, lob[j], lo[j]), find(j, hib[j], hi[j])))
 }
 
 /// The first `N` slab normals of the k-DOP as rows, padded to `K` with copies of the first.
@@ -1161,16 +1161,10 @@ struct Scratch {
 /// octagon of the eight extremes in the directions `x`, `y`, `x ± y` are dropped before the
 /// sort (Akl–Toussaint).
 fn project_hull(pts: &[DVec3], u: DVec3, v: DVec3, w: DVec3, sc: &mut Scratch) -> f64 {
-    sc.proj.clear();
-    let (mut wlo, mut whi) = (f64::INFINITY, f64::NEG_INFINITY);
-    let mut ext = [[0.0f64; 2]; 8];
-    let mut extv = [f64::NEG_INFINITY; 8];
-    for &p in pts {
-        let q = [p.dot(u), p.dot(v)];
-        let s = p.dot(w);
-        wlo = wlo.min(s);
-        whi = whi.max(s);
-        let keys = [
+    /// The octagon's keys: `x`, `−x`, `y`, `−y`, `x + y`, `−x − y`, `x − y`, `y − x`.
+    #[inline(always)]
+    fn keys(q: [f64; 2]) -> [f64; 8] {
+        [
             q[0],
             -q[0],
             q[1],
@@ -1179,20 +1173,36 @@ fn project_hull(pts: &[DVec3], u: DVec3, v: DVec3, w: DVec3, sc: &mut Scratch) -
             -q[0] - q[1],
             q[0] - q[1],
             q[1] - q[0],
-        ];
-        for k in 0..8 {
-            if keys[k] > extv[k] {
-                extv[k] = keys[k];
-                ext[k] = q;
-            }
-        }
-        sc.proj.push(q);
+        ]
     }
+    sc.proj.clear();
     if pts.is_empty() {
         sc.hull.clear();
         return 0.0;
     }
+    // One branch-free pass: the projections, the extent along `w` and the eight maxima.
+    let (mut wlo, mut whi) = (f64::INFINITY, f64::NEG_INFINITY);
+    let mut extv = [f64::NEG_INFINITY; 8];
+    for &p in pts {
+        let q = [p.dot(u), p.dot(v)];
+        let s = p.dot(w);
+        wlo = wlo.min(s);
+        whi = whi.max(s);
+        let k8 = keys(q);
+        for k in 0..8 {
+            extv[k] = if k8[k] > extv[k] { k8[k] } else { extv[k] };
+        }
+        sc.proj.push(q);
+    }
     if sc.proj.len() > 12 {
+        // The first point reaching each maximum (the same expression, so the same value).
+        let ext: [[f64; 2]; 8] = core::array::from_fn(|k| {
+            sc.proj
+                .iter()
+                .copied()
+                .find(|&q| keys(q)[k] == extv[k])
+                .unwrap_or([0.0; 2])
+        });
         // The octagon, counter-clockwise: +x, +x+y, +y, −x+y, −x, −x−y, −y, +x−y.
         let oct = [
             ext[0], ext[4], ext[2], ext[7], ext[1], ext[5], ext[3], ext[6],
@@ -1209,20 +1219,28 @@ fn project_hull(pts: &[DVec3], u: DVec3, v: DVec3, w: DVec3, sc: &mut Scratch) -
             n -= 1;
         }
         if n >= 3 {
-            // Edges as (start, direction): q is strictly inside when strictly left of all.
-            let mut edges = [([0.0f64; 2], [0.0f64; 2]); 8];
-            for i in 0..n {
+            // Edges as (start, direction), cycled to eight (a repeated edge repeats its test):
+            // q is strictly inside when strictly left of all. Kept points are compacted in
+            // place without a branch.
+            let edges: [([f64; 2], [f64; 2]); 8] = core::array::from_fn(|i| {
+                let i = i % n;
                 let a = poly[i];
                 let b = poly[if i + 1 == n { 0 } else { i + 1 }];
-                edges[i] = (a, [b[0] - a[0], b[1] - a[1]]);
-            }
-            let edges = &edges[..n];
-            sc.proj.retain(|&q| {
-                edges
-                    .iter()
-                    .any(|(a, d)| d[0] * (q[1] - a[1]) - d[1] * (q[0] - a[0]) <= 0.0)
+                (a, [b[0] - a[0], b[1] - a[1]])
             });
-            sc.proj.extend_from_slice(&poly[..n]);
+            let proj = &mut sc.proj;
+            let mut kept = 0;
+            for i in 0..proj.len() {
+                let q = proj[i];
+                let mut out = false;
+                for (a, d) in &edges {
+                    out |= d[0] * (q[1] - a[1]) - d[1] * (q[0] - a[0]) <= 0.0;
+                }
+                proj[kept] = q;
+                kept += out as usize;
+            }
+            proj.truncate(kept);
+            proj.extend_from_slice(&poly[..n]);
         }
     }
     let mut proj = std::mem::take(&mut sc.proj);
