@@ -324,6 +324,41 @@ macro_rules! twin {
                 }
             }
 
+            /// The vector passes (AVX2, where the CPU has it) and the scalar passes give the
+            /// same box, bit for bit: random clouds of sizes around the block size (padding),
+            /// a mesh-like sorted cloud (extremes moving in every block), and the shared meshes
+            /// as supplied and rotated. On a CPU without AVX2 both runs are scalar.
+            #[test]
+            fn scalar_passes_match_vector_passes() {
+                use isect::$T::bound::sphere::with_scalar_passes;
+                let mut s = 0x5ca1u64;
+                let mut sets: Vec<Vec<[f64; 3]>> = Vec::new();
+                for n in [1usize, 7, 31, 32, 33, 95, 200, 1000, 4099] {
+                    sets.push(
+                        (0..n)
+                            .map(|_| [lcg(&mut s), lcg(&mut s), lcg(&mut s)])
+                            .collect(),
+                    );
+                }
+                let mut sorted: Vec<[f64; 3]> = (0..3000)
+                    .map(|_| [lcg(&mut s) * 4.0, lcg(&mut s), lcg(&mut s) * 0.5])
+                    .collect();
+                sorted.sort_by(|a, b| a[0].total_cmp(&b[0]));
+                sets.push(sorted);
+                for path in obj_points::mesh_files().iter().take(6) {
+                    let base = obj_points::referenced_points(path);
+                    let r = random_rot(&mut s);
+                    sets.push(base.iter().map(|&p| apply(&r, p)).collect());
+                    sets.push(base);
+                }
+                for (i, a) in sets.iter().enumerate() {
+                    let p = pts(a);
+                    let vector = obb::fast(&p);
+                    let scalar = with_scalar_passes(|| obb::fast(&p));
+                    assert_eq!(vector, scalar, "set {i} ({} points)", p.len());
+                }
+            }
+
             /// The shared meshes, as supplied and under fixed rotations (two for meshes of up
             /// to 20 000 vertices): containment, flat meshes flat, and the surface area within
             /// the floor of the tightest box known (mean ≤ 1.04, each ≤ 1.12).

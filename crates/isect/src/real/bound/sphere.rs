@@ -940,10 +940,10 @@ fn packed_f64(points: &[Vec3]) -> Option<&[f64]> {
 }
 
 /// Whether the vector passes may run (AVX2 detected once and cached by the batch module, and
-/// not turned off on this thread by [`with_scalar_passes`]).
+/// not turned off on this thread by [`with_scalar_passes`]). The fast OBB's passes ask too.
 #[cfg(target_arch = "x86_64")]
 #[inline(always)]
-fn simd_ok() -> bool {
+pub(crate) fn simd_ok() -> bool {
     super::super::batch::Backend::Avx2.is_available() && !SCALAR_ONLY.with(|c| c.get())
 }
 
@@ -952,9 +952,10 @@ std::thread_local! {
     static SCALAR_ONLY: core::cell::Cell<bool> = const { core::cell::Cell::new(false) };
 }
 
-/// Runs `f` with this module's vector passes turned off on the calling thread, so that the
-/// scalar passes a CPU without AVX2 runs are also run (and compared) where AVX2 is present.
-/// For tests; the answers are the same either way, bit for bit.
+/// Runs `f` with the vector passes of this module and of the fast OBB (`obb::fast`) turned
+/// off on the calling thread, so that the scalar passes a CPU without AVX2 runs are also run
+/// (and compared) where AVX2 is present. For tests; the answers are the same either way, bit
+/// for bit.
 #[doc(hidden)]
 pub fn with_scalar_passes<R>(f: impl FnOnce() -> R) -> R {
     struct Reset(bool);

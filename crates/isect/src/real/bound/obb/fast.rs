@@ -95,11 +95,44 @@ fn extreme_indices<const K: usize>(
     let dx: [f32; K] = core::array::from_fn(|j| dirs[j][0]);
     let dy: [f32; K] = core::array::from_fn(|j| dirs[j][1]);
     let dz: [f32; K] = core::array::from_fn(|j| dirs[j][2]);
+    let n = c.n;
+    #[cfg(target_arch = "x86_64")]
+    let (lo, hi, lob, hib) = if super::super::sphere::simd_ok() {
+        // SAFETY: `simd_ok` checked that this CPU runs AVX2.
+        unsafe { extreme_scan_avx2::<K, B>(c, &dx, &dy, &dz) }
+    } else {
+        extreme_scan::<K, B>(c, &dx, &dy, &dz)
+    };
+    #[cfg(not(target_arch = "x86_64"))]
+    let (lo, hi, lob, hib) = extreme_scan::<K, B>(c, &dx, &dy, &dz);
+    let find = |j: usize, b: u32, v: f32| -> usize {
+        let start = b as usize * B;
+        let end = (start + B).min(n);
+        (start..end)
+            .find(|&i| dx[j] * c.x[i] + dy[j] * c.y[i] + dz[j] * c.z[i] == v)
+            .unwrap_or(start)
+    };
+    let out = core::array::from_fn(|j| (find(j, lob[j], lo[j]), find(j, hib[j], hi[j])));
+    (out, core::array::from_fn(|j| hi[j] - lo[j]))
+}
+
+/// The main loop of [`extreme_indices`]: per direction, the least and greatest projection and
+/// the first block of `B` points reaching each. Inlined into its callers, so the AVX2 copy
+/// ([`extreme_scan_avx2`]) runs the same operations (separate products and sums, no fused
+/// multiply-add) on wider vectors: the same values, bit for bit.
+#[inline(always)]
+#[allow(clippy::type_complexity)]
+fn extreme_scan<const K: usize, const B: usize>(
+    c: &Centred,
+    dx: &[f32; K],
+    dy: &[f32; K],
+    dz: &[f32; K],
+) -> ([f32; K], [f32; K], [u32; K], [u32; K]) {
+    let n = c.n;
     let mut lo = [f32::INFINITY; K];
     let mut hi = [f32::NEG_INFINITY; K];
     let mut lob = [0u32; K];
     let mut hib = [0u32; K];
-    let n = c.n;
     for (bi, ((bx, by), bz)) in c.x[..n]
         .chunks(B)
         .zip(c.y[..n].chunks(B))
@@ -124,15 +157,23 @@ fn extreme_indices<const K: usize>(
             hi[j] = if nh { bhi[j] } else { hi[j] };
         }
     }
-    let find = |j: usize, b: u32, v: f32| -> usize {
-        let start = b as usize * B;
-        let end = (start + B).min(n);
-        (start..end)
-            .find(|&i| dx[j] * c.x[i] + dy[j] * c.y[i] + dz[j] * c.z[i] == v)
-            .unwrap_or(start)
-    };
-    let out = core::array::from_fn(|j| (find(j, lob[j], lo[j]), find(j, hib[j], hi[j])));
-    (out, core::array::from_fn(|j| hi[j] - lo[j]))
+    (lo, hi, lob, hib)
+}
+
+/// [`extreme_scan`] compiled for AVX2.
+///
+/// # Safety
+/// The CPU must support AVX2.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+#[allow(clippy::type_complexity)]
+unsafe fn extreme_scan_avx2<const K: usize, const B: usize>(
+    c: &Centred,
+    dx: &[f32; K],
+    dy: &[f32; K],
+    dz: &[f32; K],
+) -> ([f32; K], [f32; K], [u32; K], [u32; K]) {
+    extreme_scan::<K, B>(c, dx, dy, dz)
 }
 
 /// The exact box with (re-orthonormalized) `axes` around all `points`, as [`finalize`]
@@ -167,33 +208,15 @@ fn final_box(
         let v = d3(stored[k]);
         [v.x as f32, v.y as f32, v.z as f32]
     });
-    let np = c.x.len();
-    blk.clear();
-    let (mut glo, mut ghi) = ([f32::INFINITY; 3], [f32::NEG_INFINITY; 3]);
-    for b in 0..np / BLK {
-        let mut lo = [[f32::INFINITY; LANES]; 3];
-        let mut hi = [[f32::NEG_INFINITY; LANES]; 3];
-        for t in (b * BLK..(b + 1) * BLK).step_by(LANES) {
-            let xs: &[f32; LANES] = c.x[t..t + LANES].try_into().unwrap_or(&[0.0; LANES]);
-            let ys: &[f32; LANES] = c.y[t..t + LANES].try_into().unwrap_or(&[0.0; LANES]);
-            let zs: &[f32; LANES] = c.z[t..t + LANES].try_into().unwrap_or(&[0.0; LANES]);
-            for k in 0..3 {
-                for l in 0..LANES {
-                    let s = a[k][0] * xs[l] + a[k][1] * ys[l] + a[k][2] * zs[l];
-                    lo[k][l] = if s < lo[k][l] { s } else { lo[k][l] };
-                    hi[k][l] = if s > hi[k][l] { s } else { hi[k][l] };
-                }
-            }
-        }
-        let mut e = [0.0f32; 6];
-        for k in 0..3 {
-            e[k] = lo[k].iter().copied().fold(f32::INFINITY, f32::min);
-            e[3 + k] = hi[k].iter().copied().fold(f32::NEG_INFINITY, f32::max);
-            glo[k] = glo[k].min(e[k]);
-            ghi[k] = ghi[k].max(e[3 + k]);
-        }
-        blk.push(e);
-    }
+    #[cfg(target_arch = "x86_64")]
+    let (glo, ghi) = if super::super::sphere::simd_ok() {
+        // SAFETY: `simd_ok` checked that this CPU runs AVX2.
+        unsafe { box_scan_avx2(c, &a, blk) }
+    } else {
+        box_scan(c, &a, blk)
+    };
+    #[cfg(not(target_arch = "x86_64"))]
+    let (glo, ghi) = box_scan(c, &a, blk);
     // Thresholds: a point is a candidate when some f is at most tlo or at least thi.
     let mut tlo = [0.0f64; 3];
     let mut thi = [0.0f64; 3];
@@ -243,6 +266,55 @@ fn final_box(
         f.hi_idx[k] = cand[f.hi_idx[k]];
     }
     Ok(f)
+}
+
+/// The `f32` pass of [`final_box`] over the centred copy: per block of [`BLK`] points, the
+/// least and greatest `f` along each axis (pushed to `blk`), and the overall extremes. Inlined
+/// into its callers, so the AVX2 copy ([`box_scan_avx2`]) computes the same values.
+#[inline(always)]
+fn box_scan(c: &Centred, a: &[[f32; 3]; 3], blk: &mut Vec<[f32; 6]>) -> ([f32; 3], [f32; 3]) {
+    let np = c.x.len();
+    blk.clear();
+    let (mut glo, mut ghi) = ([f32::INFINITY; 3], [f32::NEG_INFINITY; 3]);
+    for b in 0..np / BLK {
+        let mut lo = [[f32::INFINITY; LANES]; 3];
+        let mut hi = [[f32::NEG_INFINITY; LANES]; 3];
+        for t in (b * BLK..(b + 1) * BLK).step_by(LANES) {
+            let xs: &[f32; LANES] = c.x[t..t + LANES].try_into().unwrap_or(&[0.0; LANES]);
+            let ys: &[f32; LANES] = c.y[t..t + LANES].try_into().unwrap_or(&[0.0; LANES]);
+            let zs: &[f32; LANES] = c.z[t..t + LANES].try_into().unwrap_or(&[0.0; LANES]);
+            for k in 0..3 {
+                for l in 0..LANES {
+                    let s = a[k][0] * xs[l] + a[k][1] * ys[l] + a[k][2] * zs[l];
+                    lo[k][l] = if s < lo[k][l] { s } else { lo[k][l] };
+                    hi[k][l] = if s > hi[k][l] { s } else { hi[k][l] };
+                }
+            }
+        }
+        let mut e = [0.0f32; 6];
+        for k in 0..3 {
+            e[k] = lo[k].iter().copied().fold(f32::INFINITY, f32::min);
+            e[3 + k] = hi[k].iter().copied().fold(f32::NEG_INFINITY, f32::max);
+            glo[k] = glo[k].min(e[k]);
+            ghi[k] = ghi[k].max(e[3 + k]);
+        }
+        blk.push(e);
+    }
+    (glo, ghi)
+}
+
+/// [`box_scan`] compiled for AVX2.
+///
+/// # Safety
+/// The CPU must support AVX2.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn box_scan_avx2(
+    c: &Centred,
+    a: &[[f32; 3]; 3],
+    blk: &mut Vec<[f32; 6]>,
+) -> ([f32; 3], [f32; 3]) {
+    box_scan(c, a, blk)
 }
 
 /// Work counter for the refinement: each rotation step costs the number of points it
