@@ -317,6 +317,20 @@ unsafe fn box_scan_avx2(
     box_scan(c, a, blk)
 }
 
+/// Sorts a short list of candidates by `key` (total order), keeping the order of equal keys:
+/// an unstable sort of `(key, index)` pairs, then one permutation of the large elements (the
+/// standard stable sort moves them around in its merges).
+fn sort_by_key_stable<T: Copy>(v: &mut Vec<T>, key: impl Fn(&T) -> f64) {
+    let mut k: Vec<(f64, u32)> = v
+        .iter()
+        .enumerate()
+        .map(|(i, x)| (key(x), i as u32))
+        .collect();
+    k.sort_unstable_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+    let sorted: Vec<T> = k.iter().map(|&(_, i)| v[i as usize]).collect();
+    *v = sorted;
+}
+
 /// Work counter for the refinement: each rotation step costs the number of points it
 /// projects; the refinement stops taking optional steps once the budget is spent.
 struct Budget {
@@ -423,7 +437,7 @@ pub fn fast(points: &[Vec3]) -> Result<Obb, BoundError> {
             _ => dito.push(*c),
         }
     }
-    dito.sort_by(|a, b| a.0 .0.total_cmp(&b.0 .0));
+    sort_by_key_stable(&mut dito, |c| c.0 .0);
     // The thinnest of the sampled directions as normals.
     let mut order: Vec<(f32, usize)> = (0..FAST_DIRS.len())
         .map(|j| {
@@ -434,7 +448,7 @@ pub fn fast(points: &[Vec3]) -> Result<Obb, BoundError> {
             )
         })
         .collect();
-    order.sort_by(|a, b| a.0.total_cmp(&b.0));
+    order.sort_unstable_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
     let thin: Vec<(Score, [DVec3; 3])> = order
         .iter()
         .take(if line { 0 } else { THIN_SEEDS })
@@ -474,7 +488,7 @@ pub fn fast(points: &[Vec3]) -> Result<Obb, BoundError> {
             &mut scratch,
         ));
     }
-    turned.sort_by(|a, b| a.0 .0.total_cmp(&b.0 .0));
+    sort_by_key_stable(&mut turned, |c| c.0 .0);
     let mut best: Option<(Score, [DVec3; 3])> = None;
     let ntop = DESCENTS.min(turned.len());
     for (i, c) in turned.iter().take(ntop).enumerate() {
