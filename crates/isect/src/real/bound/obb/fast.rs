@@ -397,9 +397,11 @@ const THIN_SEEDS: usize = 6;
 /// 60 points; nothing depends on the input beyond its size and its points.
 /// Approximate fit. Measured on the 17 shared meshes (each as supplied and under the 16
 /// rotations of the peer comparison, `f64` twin, surface area over the least found by `tight`,
-/// `dito26` and this method): mean 1.0074, worst 1.0986 (suzanne). Under other random
-/// rotations suzanne's worst seen is 1.167, a local minimum of the descent: no bound is
-/// claimed. Containment is exact (module docs).
+/// `dito26` and this method): mean 1.0074, worst 1.0986 (suzanne). Under 300 other random
+/// rotations (area over the least of `tight_area`, `tight` and this method) suzanne exceeds
+/// 1.12 in 10 (worst 1.156) and homer reaches 1.102: local minima of the search, which
+/// neither a larger turn budget, the whole point set as the subset, nor seeds from every
+/// face of the subset's hull escape. No bound is claimed. Containment is exact (module docs).
 /// Degenerate input (one point, collinear, flat) comes out as for [`dito26`], refined.
 pub fn fast(points: &[Vec3]) -> Result<Obb, BoundError> {
     let sc = scan(points)?;
