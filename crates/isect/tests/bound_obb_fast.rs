@@ -324,6 +324,50 @@ macro_rules! twin {
                 }
             }
 
+            /// Where DiTO's frames all lose to the AABB on the extremal points, the refinement
+            /// still runs: on suzanne under this rotation the AABB is 1.156× the least area;
+            /// the `f32` twin's fast OBB returned that AABB before (the `f64` twin's input
+            /// rounds differently and took the other path), and must now come within 6%.
+            #[test]
+            fn dito_losing_to_the_aabb_is_still_refined() {
+                let Some(path) = obj_points::mesh_files()
+                    .into_iter()
+                    .find(|p| p.file_name().is_some_and(|n| n == "suzanne.obj"))
+                else {
+                    println!("skip: suzanne.obj not found, DiTO-versus-AABB case not checked");
+                    return;
+                };
+                let r = rot([
+                    -0.3526386017158511,
+                    -0.08086038520760556,
+                    0.22286868212232946,
+                    -0.9052276869456782,
+                ]);
+                let a: Vec<[f64; 3]> = obj_points::referenced_points(&path)
+                    .iter()
+                    .map(|&p| apply(&r, p))
+                    .collect();
+                let p = pts(&a);
+                let b = obb::fast(&p).unwrap();
+                check("suzanne/r", &b, &p);
+                let best = area(&obb::tight_area(&p).unwrap());
+                let (mut lo, mut hi) = ([f64::INFINITY; 3], [f64::NEG_INFINITY; 3]);
+                for q in &p {
+                    let q = f(*q);
+                    for k in 0..3 {
+                        lo[k] = lo[k].min(q[k]);
+                        hi[k] = hi[k].max(q[k]);
+                    }
+                }
+                let e = [hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]];
+                let aabb = 2.0 * (e[0] * e[1] + e[1] * e[2] + e[2] * e[0]);
+                assert!(
+                    aabb > 1.1 * best,
+                    "the case no longer exercises the path: {aabb} {best}"
+                );
+                assert!(area(&b) <= 1.06 * best, "area {} vs least {best}", area(&b));
+            }
+
             /// The vector passes (AVX2, where the CPU has it) and the scalar passes give the
             /// same box, bit for bit: random clouds of sizes around the block size (padding),
             /// a mesh-like sorted cloud (extremes moving in every block), and the shared meshes

@@ -420,7 +420,12 @@ pub fn fast(points: &[Vec3]) -> Result<Obb, BoundError> {
     // directions (any normal to the line is one) would only tie with it.
     let mut line = false;
     match dito_axes_all(&sel26, aabb_len, crit, Some(&mut cands)) {
-        DitoAxes::Aabb => return aabb_box(points, &sc),
+        // No frame at all (a single point, up to rounding): the AABB is the answer.
+        DitoAxes::Aabb if cands.is_empty() => return aabb_box(points, &sc),
+        // DiTO's frames lose to the AABB on the extremal points: they are still seeds, and
+        // the refinement (which also turns the world axes) may beat the AABB. Returning the
+        // AABB here left boxes up to 1.16× the least area under some rotations.
+        DitoAxes::Aabb => {}
         DitoAxes::Line(u) => {
             let v = any_perp(u);
             cands.push((score_of(aabb_len, crit), [u, v, u.cross(v)]));
