@@ -368,6 +368,36 @@ macro_rules! twin {
                 assert!(area(&b) <= 1.06 * best, "area {} vs least {best}", area(&b));
             }
 
+            /// The search works in the points' principal frame, so its answer turns with the
+            /// input: on skewed, anisotropic clouds (distinct principal values) the box's areas
+            /// under 12 random rotations stay within 1% of each other. (The world axes, also
+            /// tried, can only help the cloud as given, which is left out.)
+            #[test]
+            fn quality_does_not_depend_on_orientation() {
+                let mut s = 0x0e1u64;
+                for (n, sx, sy, sz) in [(400usize, 3.0, 1.7, 0.8), (3000, 2.0, 1.3, 0.5)] {
+                    let base: Vec<[f64; 3]> = (0..n)
+                        .map(|_| {
+                            let (u, v, w) = (lcg(&mut s), lcg(&mut s), lcg(&mut s));
+                            // A lopsided blob: squared coordinates give nonzero third moments.
+                            [sx * u * u.abs(), sy * (v - 0.2), sz * w * w.abs()]
+                        })
+                        .collect();
+                    let mut areas = Vec::new();
+                    for k in 0..12 {
+                        let r = random_rot(&mut s);
+                        let a: Vec<[f64; 3]> = base.iter().map(|&p| apply(&r, p)).collect();
+                        let p = pts(&a);
+                        let b = obb::fast(&p).unwrap();
+                        check(&format!("blob {n}/{k}"), &b, &p);
+                        areas.push(area(&b));
+                    }
+                    let lo = areas.iter().copied().fold(f64::INFINITY, f64::min);
+                    let hi = areas.iter().copied().fold(0.0, f64::max);
+                    assert!(hi <= 1.01 * lo, "n = {n}: areas {areas:?}");
+                }
+            }
+
             /// The vector passes (AVX2, where the CPU has it) and the scalar passes give the
             /// same box, bit for bit: random clouds of sizes around the block size (padding),
             /// a mesh-like sorted cloud (extremes moving in every block), and the shared meshes

@@ -176,6 +176,59 @@ unsafe fn extreme_scan_avx2<const K: usize, const B: usize>(
     extreme_scan::<K, B>(c, dx, dy, dz)
 }
 
+/// Points of the copy used for [`pca_frame`]: every point up to this many, else an evenly
+/// strided sample by index (so the sample turns with the input, like the whole set).
+const PCA_SAMPLE: usize = 1024;
+
+/// The principal axes of the centred copy (the covariance of an index-strided sample of at
+/// most [`PCA_SAMPLE`] points, in `f64`, by [`sym_eigen`]), each axis's sign fixed by the
+/// sample's third moment along it. The sampled directions of the extremal pass are turned
+/// into this frame, so which points are extremal, and hence the seeds, turn with the input
+/// instead of depending on how it sits in the world: the quality no longer varies with the
+/// orientation (up to the rounding of the copy, and any frame when principal values repeat).
+/// The world axes stay among the seeds as well.
+fn pca_frame(c: &Centred) -> [DVec3; 3] {
+    let n = c.n;
+    if n == 0 {
+        return [DVec3::X, DVec3::Y, DVec3::Z];
+    }
+    let stride = n.div_ceil(PCA_SAMPLE);
+    let at = |i: usize| DVec3::new(c.x[i] as f64, c.y[i] as f64, c.z[i] as f64);
+    let (mut sum, mut k) = (DVec3::ZERO, 0usize);
+    for i in (0..n).step_by(stride) {
+        sum += at(i);
+        k += 1;
+    }
+    let mean = sum / k as f64;
+    let mut m = [0.0f64; 6];
+    for i in (0..n).step_by(stride) {
+        let d = at(i) - mean;
+        m[0] += d.x * d.x;
+        m[1] += d.x * d.y;
+        m[2] += d.x * d.z;
+        m[3] += d.y * d.y;
+        m[4] += d.y * d.z;
+        m[5] += d.z * d.z;
+    }
+    let mut e = sym_eigen([[m[0], m[1], m[2]], [m[1], m[3], m[4]], [m[2], m[4], m[5]]]);
+    // Each axis's sign by the third moment along it (a property of the shape, not of its
+    // placement), so the frame does not flip with the rounding.
+    let mut t = [0.0f64; 3];
+    for i in (0..n).step_by(stride) {
+        let d = at(i) - mean;
+        for j in 0..3 {
+            let s = d.dot(e[j]);
+            t[j] += s * s * s;
+        }
+    }
+    for j in 0..3 {
+        if t[j] < 0.0 {
+            e[j] = -e[j];
+        }
+    }
+    e
+}
+
 /// The exact box with (re-orthonormalized) `axes` around all `points`, as [`finalize`]
 /// gives it, from one `f32` pass over the centred copy and an exact pass over only the
 /// points that can be extreme.
@@ -376,8 +429,9 @@ const THIN_SEEDS: usize = 6;
 /// passes over all points (RTR4 §22.3.4).
 ///
 /// 1. The scan (AABB, non-finite check); one pass writes a centred, power-of-two-scaled `f32`
-///    copy of the points; one pass over the copy finds the points extreme along 24 fixed
-///    directions (the 26-DOP's 13 and 11 more) and the width along each.
+///    copy of the points; the principal frame of (a sample of) the copy ([`pca_frame`]); one
+///    pass over the copy finds the points extreme along 24 directions fixed in that frame (the
+///    26-DOP's 13 and 11 more) and the width along each.
 /// 2. Seeds: one frame per triangle of DiTO's ditetrahedron (its normal, ranked by the best of
 ///    its edge frames), interleaved with the [`THIN_SEEDS`] sampled directions of least width
 ///    as normals (none when the extremal points are collinear). With
@@ -395,20 +449,26 @@ const THIN_SEEDS: usize = 6;
 /// Linear time: the scan, the copy, the extremal pass and at most `1 + ROUNDS` box passes,
 /// plus a refinement of at most 40 turns (and two per round at least) on a subset of at most
 /// 60 points; nothing depends on the input beyond its size and its points.
-/// Approximate fit. Measured on the 17 shared meshes (each as supplied and under the 16
-/// rotations of the peer comparison, `f64` twin, surface area over the least found by `tight`,
-/// `dito26` and this method): mean 1.0074, worst 1.0986 (suzanne). Under 300 other random
-/// rotations (area over the least of `tight_area`, `tight` and this method) suzanne exceeds
-/// 1.12 in 10 (worst 1.156) and homer reaches 1.102: local minima of the search, which
-/// neither a larger turn budget, the whole point set as the subset, nor seeds from every
-/// face of the subset's hull escape. No bound is claimed. Containment is exact (module docs).
+/// Approximate fit. Because the sampled directions turn with the points, the quality hardly
+/// depends on the orientation. Measured on the 17 shared meshes under 40 random rotations each
+/// (`f64` twin, surface area over the least of `tight_area`, `tight` and this method): every
+/// mesh's mean 1.0000–1.0219, worst 1.0358 (suzanne); suzanne, homer and beetle under 300
+/// rotations: worst 1.0358, 1.0075, 1.0047. With the directions fixed in the world instead,
+/// suzanne exceeded 1.12 in 6 of 300 rotations. No bound is claimed. Containment is exact
+/// (module docs).
 /// Degenerate input (one point, collinear, flat) comes out as for [`dito26`], refined.
 pub fn fast(points: &[Vec3]) -> Result<Obb, BoundError> {
     let sc = scan(points)?;
     let crit = ObbCriterion::Area;
     let n = points.len();
     let cen = centred(points, &sc);
-    let (ex, width) = extreme_indices(&cen, &FAST_DIRS);
+    let frame = pca_frame(&cen);
+    let dirs: [[f32; 3]; 24] = core::array::from_fn(|j| {
+        let d = FAST_DIRS[j];
+        let r = frame[0] * d[0] as f64 + frame[1] * d[1] as f64 + frame[2] * d[2] as f64;
+        [r.x as f32, r.y as f32, r.z as f32]
+    });
+    let (ex, width) = extreme_indices(&cen, &dirs);
     let mut idx: Vec<usize> = ex.iter().flat_map(|&(a, b)| [a, b]).collect();
     let sel26: Vec<DVec3> = idx[..26].iter().map(|&i| d3(points[i])).collect();
     let aabb_len = d3(sc.hi) - d3(sc.lo);
@@ -446,9 +506,9 @@ pub fn fast(points: &[Vec3]) -> Result<Obb, BoundError> {
     }
     sort_by_key_stable(&mut dito, |c| c.0 .0);
     // The thinnest of the sampled directions as normals.
-    let mut order: Vec<(f32, usize)> = (0..FAST_DIRS.len())
+    let mut order: Vec<(f32, usize)> = (0..dirs.len())
         .map(|j| {
-            let d = FAST_DIRS[j];
+            let d = dirs[j];
             (
                 width[j] / (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt(),
                 j,
@@ -460,7 +520,7 @@ pub fn fast(points: &[Vec3]) -> Result<Obb, BoundError> {
         .iter()
         .take(if line { 0 } else { THIN_SEEDS })
         .map(|&(_, j)| {
-            let d = FAST_DIRS[j];
+            let d = dirs[j];
             let w = DVec3::new(d[0] as f64, d[1] as f64, d[2] as f64).normalize();
             let u = any_perp(w);
             (score_of(aabb_len, crit), [u, w, w.cross(u)])
