@@ -9,6 +9,10 @@
 
 use libfuzzer_sys::fuzz_target;
 
+#[macro_use]
+#[path = "common/decode.rs"]
+mod decode;
+
 macro_rules! fuzz_twin {
     ($m:ident, $data:expr) => {{
         use isect::$m::bound::aabb::{aabb, kdop};
@@ -17,22 +21,7 @@ macro_rules! fuzz_twin {
         use isect::$m::bound::sphere::{bounding_sphere, SphereMethod};
         use isect::$m::{Real, Vec3};
 
-        // First byte: raw floats, or one byte per value on the grid k/8 (ties, coplanar and
-        // collinear sets everywhere).
-        let raw = $data[0] & 1 == 0;
-        let bytes = &$data[1..];
-        let vals: Vec<Real> = if raw {
-            bytes
-                .chunks_exact(std::mem::size_of::<Real>())
-                .map(|c| {
-                    let mut b = [0u8; std::mem::size_of::<Real>()];
-                    b.copy_from_slice(c);
-                    Real::from_le_bytes(b)
-                })
-                .collect()
-        } else {
-            bytes.iter().map(|&b| (b as i8) as Real / 8.0).collect()
-        };
+        let (_, vals) = decode!($data, Real);
         let pts: Vec<Vec3> = vals
             .chunks_exact(3)
             .take(400)

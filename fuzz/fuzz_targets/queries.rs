@@ -6,29 +6,17 @@
 
 use libfuzzer_sys::fuzz_target;
 
+#[macro_use]
+#[path = "common/decode.rs"]
+mod decode;
+
 macro_rules! fuzz_twin {
     ($m:ident, $data:expr) => {{
         use isect::$m::geom::*;
         use isect::$m::query::*;
         use isect::$m::{Real, Vec3};
 
-        // The first byte picks the decoding: raw floats (NaN, infinities, subnormals, 1e38 or
-        // 1e308 — the exact fallbacks' worst case), or one byte per value on the grid k/8,
-        // where touching, coplanar and degenerate configurations are everywhere.
-        let raw = $data[0] & 1 == 0;
-        let bytes = &$data[1..];
-        let vals: Vec<Real> = if raw {
-            bytes
-                .chunks_exact(std::mem::size_of::<Real>())
-                .map(|c| {
-                    let mut b = [0u8; std::mem::size_of::<Real>()];
-                    b.copy_from_slice(c);
-                    Real::from_le_bytes(b)
-                })
-                .collect()
-        } else {
-            bytes.iter().map(|&b| (b as i8) as Real / 8.0).collect()
-        };
+        let (raw, vals) = decode!($data, Real);
         let next = std::cell::Cell::new(0usize);
         let f = || {
             let i = next.get();
@@ -37,26 +25,69 @@ macro_rules! fuzz_twin {
         };
         let v = || Vec3::new(f(), f(), f());
         let ray = Ray::new_unchecked(v(), v(), f(), f());
-        let sphere = Sphere { center: v(), radius: f() };
+        let sphere = Sphere {
+            center: v(),
+            radius: f(),
+        };
         let aabb = Aabb { min: v(), max: v() };
         let aabb2 = Aabb { min: v(), max: v() };
-        let obb = Obb { center: v(), axes: [v(), v(), v()], half: v() };
-        let obb2 = Obb { center: v(), axes: [v(), v(), v()], half: v() };
-        let tri = Triangle { v0: v(), v1: v(), v2: v() };
-        let tri2 = Triangle { v0: v(), v1: v(), v2: v() };
-        let plane = Plane { normal: v(), d: f() };
-        let k14 = Kdop14 { min: [f(), f(), f(), f(), f(), f(), f()], max: [f(), f(), f(), f(), f(), f(), f()] };
-        let k14b = Kdop14 { min: [f(), f(), f(), f(), f(), f(), f()], max: [f(), f(), f(), f(), f(), f(), f()] };
-        let poly = Polygon { vertices: vec![v(), v(), v(), v(), v()], plane: Plane { normal: v(), d: f() } };
+        let obb = Obb {
+            center: v(),
+            axes: [v(), v(), v()],
+            half: v(),
+        };
+        let obb2 = Obb {
+            center: v(),
+            axes: [v(), v(), v()],
+            half: v(),
+        };
+        let tri = Triangle {
+            v0: v(),
+            v1: v(),
+            v2: v(),
+        };
+        let tri2 = Triangle {
+            v0: v(),
+            v1: v(),
+            v2: v(),
+        };
+        let plane = Plane {
+            normal: v(),
+            d: f(),
+        };
+        let k14 = Kdop14 {
+            min: [f(), f(), f(), f(), f(), f(), f()],
+            max: [f(), f(), f(), f(), f(), f(), f()],
+        };
+        let k14b = Kdop14 {
+            min: [f(), f(), f(), f(), f(), f(), f()],
+            max: [f(), f(), f(), f(), f(), f(), f()],
+        };
+        let poly = Polygon {
+            vertices: vec![v(), v(), v(), v(), v()],
+            plane: Plane {
+                normal: v(),
+                d: f(),
+            },
+        };
         let frustum = Frustum {
-            planes: [0; 6].map(|_| Plane { normal: Vec3::new(f(), f(), f()), d: f() }),
+            planes: [0; 6].map(|_| Plane {
+                normal: Vec3::new(f(), f(), f()),
+                d: f(),
+            }),
             corners: [0; 8].map(|_| Vec3::new(f(), f(), f())),
         };
         let offset = v();
 
         let check = |hit: Option<RayHit>| {
             if let Some(h) = hit {
-                assert!(h.t >= ray.t_min && h.t <= ray.t_max, "hit t = {} outside [{}, {}]", h.t, ray.t_min, ray.t_max);
+                assert!(
+                    h.t >= ray.t_min && h.t <= ray.t_max,
+                    "hit t = {} outside [{}, {}]",
+                    h.t,
+                    ray.t_min,
+                    ray.t_max
+                );
             }
         };
         check(ray_sphere::algebraic(&ray, &sphere));
@@ -74,7 +105,11 @@ macro_rules! fuzz_twin {
         let _ = ray_triangle::moller_trumbore_culling(&ray, &tri);
         let _ = ray_triangle::with_normal(&ray, &ray_triangle::PrecomputedTriangle::new(&tri));
         if let Some(h) = ray_triangle::watertight(&ray, &tri) {
-            assert!(h.t >= ray.t_min && h.t <= ray.t_max, "watertight t = {} outside the interval", h.t);
+            assert!(
+                h.t >= ray.t_min && h.t <= ray.t_max,
+                "watertight t = {} outside the interval",
+                h.t
+            );
         }
         check(ray_polygon::crossings(&ray, &poly));
         check(ray_polygon::winding_number(&ray, &poly));
@@ -88,8 +123,20 @@ macro_rules! fuzz_twin {
         let _ = triangle_triangle::intersection(&tri, &tri2);
         let _ = triangle_box::sat(&tri, &aabb);
         let _ = triangle_box::sat_exact(&tri, &aabb);
-        let _ = sphere_sphere::overlap(&sphere, &Sphere { center: offset, radius: f() });
-        let _ = sphere_sphere::overlap_exact(&sphere, &Sphere { center: offset, radius: f() });
+        let _ = sphere_sphere::overlap(
+            &sphere,
+            &Sphere {
+                center: offset,
+                radius: f(),
+            },
+        );
+        let _ = sphere_sphere::overlap_exact(
+            &sphere,
+            &Sphere {
+                center: offset,
+                radius: f(),
+            },
+        );
         let _ = sphere_box::arvo(&sphere, &aabb);
         let _ = sphere_box::quick_reject(&sphere, &aabb);
         let _ = sphere_box::branchless(&sphere, &aabb);
@@ -112,18 +159,48 @@ macro_rules! fuzz_twin {
         let _ = sat::overlap_exact(&tri2, &aabb2);
         if !raw {
             // Grid data is finite: conservative tests may never miss what the exact ones find.
-            if ray_box::slabs_exact(&ray, &aabb) && aabb.min.cmple(aabb.max).all() && ray.t_min <= ray.t_max && ray.dir != Vec3::ZERO {
-                assert!(ray_box::slabs(&ray, &aabb).is_some(), "slabs missed an exact hit");
+            if ray_box::slabs_exact(&ray, &aabb)
+                && aabb.min.cmple(aabb.max).all()
+                && ray.t_min <= ray.t_max
+                && ray.dir != Vec3::ZERO
+            {
+                assert!(
+                    ray_box::slabs(&ray, &aabb).is_some(),
+                    "slabs missed an exact hit"
+                );
             }
             if triangle_box::sat_exact(&tri, &aabb) {
-                assert!(triangle_box::sat(&tri, &aabb), "triangle/box sat missed an exact overlap");
+                assert!(
+                    triangle_box::sat(&tri, &aabb),
+                    "triangle/box sat missed an exact overlap"
+                );
             }
             let valid_box = aabb.min.cmple(aabb.max).all();
-            if valid_box && plane_box::plane_aabb_exact(&plane, &aabb) == isect::Classification::Intersecting {
-                assert_eq!(plane_box::plane_aabb(&plane, &aabb), isect::Classification::Intersecting);
+            if valid_box
+                && plane_box::plane_aabb_exact(&plane, &aabb) == isect::Classification::Intersecting
+            {
+                assert_eq!(
+                    plane_box::plane_aabb(&plane, &aabb),
+                    isect::Classification::Intersecting
+                );
             }
-            if valid_box && sphere.radius >= 0.0 && sphere_sphere::overlap_exact(&sphere, &Sphere { center: offset, radius: 0.5 }) {
-                assert!(sphere_sphere::overlap(&sphere, &Sphere { center: offset, radius: 0.5 }));
+            if valid_box
+                && sphere.radius >= 0.0
+                && sphere_sphere::overlap_exact(
+                    &sphere,
+                    &Sphere {
+                        center: offset,
+                        radius: 0.5,
+                    },
+                )
+            {
+                assert!(sphere_sphere::overlap(
+                    &sphere,
+                    &Sphere {
+                        center: offset,
+                        radius: 0.5
+                    }
+                ));
             }
         }
     }};

@@ -550,12 +550,7 @@ fn f64_scalar_passes_match_vector_passes() {
     use isect::f64::Vec3;
     let mut sets: Vec<Vec<Vec3>> = Vec::new();
     let mut seed = 0x5eed_u64;
-    let mut next = || {
-        seed = seed
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        ((seed >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0
-    };
+    let mut next = || ref_bound::lcg(&mut seed) * 2.0 - 1.0;
     for n in [
         1usize, 2, 3, 4, 5, 7, 8, 9, 15, 16, 17, 31, 33, 64, 65, 127, 1000, 4099,
     ] {

@@ -25,3 +25,33 @@ pub mod sphere;
 mod v3;
 
 pub use super::BoundError;
+
+/// Whether the vector passes may run (AVX2 detected once and cached by the batch module, and
+/// not turned off on this thread by [`with_scalar_passes`]): asked by the sphere passes and the
+/// fast OBB's passes.
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+pub(crate) fn simd_ok() -> bool {
+    super::batch::Backend::Avx2.is_available() && !SCALAR_ONLY.with(|c| c.get())
+}
+
+std::thread_local! {
+    /// Set by [`with_scalar_passes`] for the calls it makes on this thread.
+    static SCALAR_ONLY: core::cell::Cell<bool> = const { core::cell::Cell::new(false) };
+}
+
+/// Runs `f` with the bounding-volume vector passes (the spheres' scans and distance passes,
+/// the fast OBB's extreme scan and box pass) turned off on the calling thread, so that the
+/// scalar passes a CPU without AVX2 runs are also run (and compared) where AVX2 is present.
+/// For tests; the answers are the same either way, bit for bit.
+#[doc(hidden)]
+pub fn with_scalar_passes<R>(f: impl FnOnce() -> R) -> R {
+    struct Reset(bool);
+    impl Drop for Reset {
+        fn drop(&mut self) {
+            SCALAR_ONLY.with(|c| c.set(self.0));
+        }
+    }
+    let _reset = Reset(SCALAR_ONLY.with(|c| c.replace(true)));
+    f()
+}

@@ -939,34 +939,12 @@ fn packed_f64(points: &[Vec3]) -> Option<&[f64]> {
     }
 }
 
-/// Whether the vector passes may run (AVX2 detected once and cached by the batch module, and
-/// not turned off on this thread by [`with_scalar_passes`]). The fast OBB's passes ask too.
 #[cfg(target_arch = "x86_64")]
-#[inline(always)]
-pub(crate) fn simd_ok() -> bool {
-    super::super::batch::Backend::Avx2.is_available() && !SCALAR_ONLY.with(|c| c.get())
-}
-
-std::thread_local! {
-    /// Set by [`with_scalar_passes`] for the calls it makes on this thread.
-    static SCALAR_ONLY: core::cell::Cell<bool> = const { core::cell::Cell::new(false) };
-}
-
-/// Runs `f` with the vector passes of this module and of the fast OBB (`obb::fast`) turned
-/// off on the calling thread, so that the scalar passes a CPU without AVX2 runs are also run
-/// (and compared) where AVX2 is present. For tests; the answers are the same either way, bit
-/// for bit.
+use super::simd_ok;
+/// Runs `f` with the bounding-volume vector passes turned off on the calling thread (see
+/// [`super::with_scalar_passes`]; the sphere tests call it from here).
 #[doc(hidden)]
-pub fn with_scalar_passes<R>(f: impl FnOnce() -> R) -> R {
-    struct Reset(bool);
-    impl Drop for Reset {
-        fn drop(&mut self) {
-            SCALAR_ONLY.with(|c| c.set(self.0));
-        }
-    }
-    let _reset = Reset(SCALAR_ONLY.with(|c| c.replace(true)));
-    f()
-}
+pub use super::with_scalar_passes;
 
 /// The `f64` twin's passes over packed points with AVX: four points per step, transposed to
 /// one point per lane, the arithmetic identical to the scalar passes.

@@ -97,7 +97,7 @@ fn extreme_indices<const K: usize>(
     let dz: [f32; K] = core::array::from_fn(|j| dirs[j][2]);
     let n = c.n;
     #[cfg(target_arch = "x86_64")]
-    let (lo, hi, lob, hib) = if super::super::sphere::simd_ok() {
+    let (lo, hi, lob, hib) = if super::super::simd_ok() {
         // SAFETY: `simd_ok` checked that this CPU runs AVX2.
         unsafe { extreme_scan_avx2::<K, B>(c, &dx, &dy, &dz) }
     } else {
@@ -105,12 +105,10 @@ fn extreme_indices<const K: usize>(
     };
     #[cfg(not(target_arch = "x86_64"))]
     let (lo, hi, lob, hib) = extreme_scan::<K, B>(c, &dx, &dy, &dz);
-    let find = |j: usize, b: u32, v: f32| -> usize {
-        let start = b as usize * B;
-        let end = (start + B).min(n);
-        (start..end)
-            .find(|&i| dx[j] * c.x[i] + dy[j] * c.y[i] + dz[j] * c.z[i] == v)
-            .unwrap_or(start)
+    let find = |j: usize, b: u32, v: f32| {
+        first_in_block(b as usize, B, n, |i| {
+            dx[j] * c.x[i] + dy[j] * c.y[i] + dz[j] * c.z[i] == v
+        })
     };
     let out = core::array::from_fn(|j| (find(j, lob[j], lo[j]), find(j, hib[j], hi[j])));
     (out, core::array::from_fn(|j| hi[j] - lo[j]))
@@ -194,28 +192,14 @@ fn pca_frame(c: &Centred) -> [DVec3; 3] {
     }
     let stride = n.div_ceil(PCA_SAMPLE);
     let at = |i: usize| DVec3::new(c.x[i] as f64, c.y[i] as f64, c.z[i] as f64);
-    let (mut sum, mut k) = (DVec3::ZERO, 0usize);
-    for i in (0..n).step_by(stride) {
-        sum += at(i);
-        k += 1;
-    }
-    let mean = sum / k as f64;
-    let mut m = [0.0f64; 6];
-    for i in (0..n).step_by(stride) {
-        let d = at(i) - mean;
-        m[0] += d.x * d.x;
-        m[1] += d.x * d.y;
-        m[2] += d.x * d.z;
-        m[3] += d.y * d.y;
-        m[4] += d.y * d.z;
-        m[5] += d.z * d.z;
-    }
-    let mut e = sym_eigen([[m[0], m[1], m[2]], [m[1], m[3], m[4]], [m[2], m[4], m[5]]]);
+    let sample = (0..n).step_by(stride).map(at);
+    let mut e = sym_eigen(covariance(sample.clone(), 1.0));
+    let mean = sample.clone().fold(DVec3::ZERO, |a, p| a + p) / n.div_ceil(stride) as f64;
     // Each axis's sign by the third moment along it (a property of the shape, not of its
     // placement), so the frame does not flip with the rounding.
     let mut t = [0.0f64; 3];
-    for i in (0..n).step_by(stride) {
-        let d = at(i) - mean;
+    for p in sample {
+        let d = p - mean;
         for j in 0..3 {
             let s = d.dot(e[j]);
             t[j] += s * s * s;
@@ -262,7 +246,7 @@ fn final_box(
         [v.x as f32, v.y as f32, v.z as f32]
     });
     #[cfg(target_arch = "x86_64")]
-    let (glo, ghi) = if super::super::sphere::simd_ok() {
+    let (glo, ghi) = if super::super::simd_ok() {
         // SAFETY: `simd_ok` checked that this CPU runs AVX2.
         unsafe { box_scan_avx2(c, &a, blk) }
     } else {

@@ -246,6 +246,16 @@ fn round_up(x: f64) -> Real {
     }
 }
 
+/// The first index of block `b` (indices `b·size ..`, clipped to `len`) for which `hit`
+/// holds, or the block's start when none does: the end of the extreme passes, which record
+/// the block that first reached an extreme and search it once.
+fn first_in_block(b: usize, size: usize, len: usize, hit: impl Fn(usize) -> bool) -> usize {
+    let start = b * size;
+    (start..(start + size).min(len))
+        .find(|&i| hit(i))
+        .unwrap_or(start)
+}
+
 /// Running extremes of the projections `s = R (p − o)` over blocks of points, with the index
 /// of the first point at each end.
 ///
@@ -286,13 +296,8 @@ fn project_extremes(
         vlo = Vec3::select(blo.cmplt(vlo), blo, vlo);
         vhi = Vec3::select(bhi.cmpgt(vhi), bhi, vhi);
     }
-    let find = |k: usize, b: usize, v: Real| -> usize {
-        let start = b * B;
-        let end = (start + B).min(points.len());
-        (start..end)
-            .find(|&i| proj(points[i])[k] == v)
-            .unwrap_or(start)
-    };
+    let n = points.len();
+    let find = |k: usize, b: usize, v: Real| first_in_block(b, B, n, |i| proj(points[i])[k] == v);
     let lo_idx = core::array::from_fn(|k| find(k, lob[k], vlo[k]));
     let hi_idx = core::array::from_fn(|k| find(k, hib[k], vhi[k]));
     (vlo, vhi, lo_idx, hi_idx)
@@ -699,13 +704,8 @@ fn extremes<const K: usize>(points: &[Vec3], dirs: &[[Real; 3]; K]) -> [(usize, 
             hi[j] = if nh { bhi[j] } else { hi[j] };
         }
     }
-    let find = |j: usize, b: usize, v: Real| -> usize {
-        let start = b * B;
-        let end = (start + B).min(points.len());
-        (start..end)
-            .find(|&i| proj(points[i], j) == v)
-            .unwrap_or(start)
-    };
+    let n = points.len();
+    let find = |j: usize, b: usize, v: Real| first_in_block(b, B, n, |i| proj(points[i], j) == v);
     core::array::from_fn(|j| (find(j, lob[j], lo[j]), find(j, hib[j], hi[j])))
 }
 
