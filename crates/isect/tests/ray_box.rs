@@ -456,11 +456,18 @@ macro_rules! twin {
                 #[test]
                 fn slabs_is_the_prescribed_rule((r, mn, mx) in aabb_case(), nan_at in 0usize..40) {
                     let (ray, mut b) = (ray_of(&r), aabb_of(mn, mx));
-                    // Sometimes a NaN in a box field.
+                    // Sometimes a NaN in a box field, sometimes an inverted axis (min > max,
+                    // through the fields: the rule uses the slab between the two values).
                     match nan_at {
                         0 => b.min.x = Real::NAN,
                         1 => b.max.y = Real::NAN,
                         2 => b.min.z = Real::NAN,
+                        3..=5 => {
+                            let k = nan_at - 3;
+                            let (lo, hi) = (b.min[k], b.max[k]);
+                            b.min[k] = hi;
+                            b.max[k] = lo;
+                        }
                         _ => {}
                     }
                     let g = 2.0 * (3.0 * (Real::EPSILON / 2.0) / (1.0 - 3.0 * (Real::EPSILON / 2.0)));
@@ -472,7 +479,8 @@ macro_rules! twin {
                     let bmax = [b.max.x, b.max.y, b.max.z];
                     for i in 0..3 {
                         if ray.parallel[i] {
-                            if o[i] < bmin[i] || o[i] > bmax[i] || o[i].is_nan() || bmin[i].is_nan() || bmax[i].is_nan() {
+                            let (lo, hi) = (bmin[i].min(bmax[i]), bmin[i].max(bmax[i]));
+                            if o[i] < lo || o[i] > hi || o[i].is_nan() || bmin[i].is_nan() || bmax[i].is_nan() {
                                 miss = true;
                             }
                         } else {

@@ -35,11 +35,15 @@ fn finite(x: Real, what: &'static str) -> Result<(), GeomError> {
 /// A ray `r(t) = origin + t·dir` restricted to the closed interval `[t_min, t_max]` (RTR4
 /// §22.2, Eq. 22.1; `t_max` is the book's current distance *l*).
 ///
-/// It carries what the slab tests precompute per ray (§22.5, "precomputation"): the reciprocal
-/// direction, and a mask of the axes on which the ray is parallel, i.e. where `1/dir` is not
-/// finite (a zero component, or one so small that its reciprocal overflows). Slab code uses the
-/// mask instead of multiplying `0 × ∞`. `dir` need not be unit length: `t` is measured in
-/// multiples of `dir`.
+/// It carries what the tests precompute per ray (§22.5, "precomputation"): the reciprocal
+/// direction, a mask of the axes on which the ray is parallel, i.e. where `1/dir` is not
+/// finite (a zero component, or one so small that its reciprocal overflows), whether any axis
+/// is, and `dir·dir`. Slab code uses the mask instead of multiplying `0 × ∞`; the sphere tests
+/// use `dir·dir`. `dir` need not be unit length: `t` is measured in multiples of `dir`.
+///
+/// `inv_dir`, `parallel` and the two private values ([`Ray::any_parallel`],
+/// [`Ray::dir_len2`]) are derived from `dir` by the constructors: change `dir` by building a
+/// new ray, never by writing the field. `origin`, `t_min` and `t_max` may be written freely.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Ray {
     /// Where the ray starts (at `t = 0`).
@@ -54,6 +58,10 @@ pub struct Ray {
     pub t_min: Real,
     /// End of the closed interval; `+∞` for an unbounded ray.
     pub t_max: Real,
+    /// `dir·dir`, as the vector unit computes it.
+    dir_len2: Real,
+    /// `parallel[0] | parallel[1] | parallel[2]`.
+    any_parallel: bool,
 }
 
 impl Ray {
@@ -101,7 +109,22 @@ impl Ray {
             parallel,
             t_min,
             t_max,
+            dir_len2: dir.dot(dir),
+            any_parallel: parallel[0] | parallel[1] | parallel[2],
         }
+    }
+
+    /// `dir·dir`, computed once by the constructor (what [`Vec3::dot`] gives, bit for bit).
+    #[inline]
+    pub fn dir_len2(&self) -> Real {
+        self.dir_len2
+    }
+
+    /// Whether the ray is parallel to some axis (`parallel` has a true entry), computed once
+    /// by the constructor.
+    #[inline]
+    pub fn any_parallel(&self) -> bool {
+        self.any_parallel
     }
 
     /// The segment from `a` to `b` as a ray over `[0, 1]`.
@@ -839,6 +862,37 @@ mod tests {
         assert!(Ray::with_interval(Vec3::ZERO, Vec3::X, 2.0, 1.0).is_err());
         let r = Ray::new(Vec3::ZERO, Vec3::X).unwrap();
         assert_eq!(r.parallel, [false, true, true]);
+        assert!(r.any_parallel());
+        assert_eq!(r.dir_len2(), 1.0);
+    }
+
+    #[test]
+    fn ray_derived_fields() {
+        let dirs = [
+            Vec3::new(0.3, -1.7, 2.9),
+            Vec3::new(1e-30, 5.0, -1e-20),
+            Vec3::new(-0.0, 0.0, 3.0),
+            Vec3::new(Real::MIN_POSITIVE, 1.0, 1.0),
+            Vec3::new(1e20, -1e20, 7.0),
+        ];
+        for d in dirs {
+            let r = Ray::new_unchecked(Vec3::ONE, d, 0.0, 1.0);
+            assert_eq!(r.dir_len2().to_bits(), d.dot(d).to_bits(), "{d:?}");
+            assert_eq!(r.any_parallel(), r.parallel.iter().any(|&p| p), "{d:?}");
+            assert_eq!(
+                r.parallel,
+                [
+                    !r.inv_dir.x.is_finite(),
+                    !r.inv_dir.y.is_finite(),
+                    !r.inv_dir.z.is_finite()
+                ]
+            );
+        }
+        assert!(!Ray::new(Vec3::ZERO, Vec3::ONE).unwrap().any_parallel());
+        // The derived values fit in the padding: a ray is still four 16-byte vectors.
+        if std::mem::size_of::<Real>() == 4 {
+            assert_eq!(std::mem::size_of::<Ray>(), 64);
+        }
     }
 
     #[test]

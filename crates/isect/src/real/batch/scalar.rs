@@ -80,7 +80,10 @@ pub(super) fn ray_aabb_raw(ray: &Ray, min: [Real; 3], max: [Real; 3]) -> (bool, 
     let mut ok = true;
     for i in 0..3 {
         if ray.parallel[i] {
-            ok &= (min[i] <= o[i]) & (o[i] <= max[i]);
+            // The slab between the two values, in either order (as on a moving axis); a NaN
+            // bound lands in `lo` or `hi` and fails its comparison.
+            let (lo, hi) = (min_sel(min[i], max[i]), max_sel(max[i], min[i]));
+            ok &= (lo <= o[i]) & (o[i] <= hi);
         } else {
             let a = (min[i] - o[i]) * inv[i];
             let b = (max[i] - o[i]) * inv[i];
@@ -103,7 +106,8 @@ pub(super) fn ray_aabb_raw(ray: &Ray, min: [Real; 3], max: [Real; 3]) -> (bool, 
 /// ray/box kernel evaluates per lane (RTR4 §22.7.1).
 ///
 /// With `tnear = t_min`, `tfar = t_max`, for each axis `i`: on an axis where the ray is
-/// parallel (`ray.parallel[i]`) the box is missed unless `min_i ≤ o_i ≤ max_i`; otherwise
+/// parallel (`ray.parallel[i]`) the box is missed unless `o_i` lies between `min_i` and
+/// `max_i` (`min_i ≤ o_i ≤ max_i`, or `max_i ≤ o_i ≤ min_i` for an inverted box); otherwise
 /// `a = (min_i − o_i)·inv_i`, `b = (max_i − o_i)·inv_i`, `lo = min(a, b) − |min(a, b)|·G`,
 /// `hi = max(a, b) + |max(a, b)|·G` with `G = 2γ₃` ([`SLAB_WIDEN`]), `tnear = max(tnear,
 /// lo)`, `tfar = min(tfar, hi)`. Hit iff `tnear ≤ tfar`, at `t = tnear` (so `t = t_min` when

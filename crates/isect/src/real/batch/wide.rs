@@ -48,7 +48,10 @@ impl<S: Simd<E = Real>> SlabRay<S> {
         let (mut tnear, mut tfar, mut ok) = (self.tmin, self.tmax, s.all());
         for i in 0..3 {
             if self.parallel[i] {
-                ok = s.and(ok, s.and(s.le(mn[i], self.ov[i]), s.le(self.ov[i], mx[i])));
+                // The slab between the two values, in either order (as on a moving axis); a
+                // NaN bound lands in `lo` or `hi` and fails its comparison.
+                let (lo, hi) = (s.min(mn[i], mx[i]), s.max(mx[i], mn[i]));
+                ok = s.and(ok, s.and(s.le(lo, self.ov[i]), s.le(self.ov[i], hi)));
             } else {
                 let a = s.mul(s.sub(mn[i], self.ov[i]), self.iv[i]);
                 let bb = s.mul(s.sub(mx[i], self.ov[i]), self.iv[i]);

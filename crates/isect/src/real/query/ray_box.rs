@@ -77,7 +77,7 @@ fn fmin(x: Real, y: Real) -> Real {
 // Slabs (AABB), the prescribed conservative rule.
 
 /// One slab of the prescribed rule (scalar form). Returns false when the slab certainly
-/// excludes the ray (parallel and outside) or produced a NaN.
+/// excludes the ray (parallel and outside the slab between `mn` and `mx`) or produced a NaN.
 #[inline(always)]
 fn slab_axis(
     o: Real,
@@ -89,7 +89,10 @@ fn slab_axis(
     tf: &mut Real,
 ) -> bool {
     if par {
-        return (mn <= o) & (o <= mx);
+        // The slab between the two values, in either order (as on a moving axis); a NaN
+        // bound lands in `lo` or `hi` and fails its comparison.
+        let (lo, hi) = (fmin(mn, mx), fmax(mx, mn));
+        return (lo <= o) & (o <= hi);
     }
     let a = (mn - o) * inv;
     let b = (mx - o) * inv;
@@ -115,6 +118,8 @@ trait SelMinMax: Copy {
     const SIMD: bool;
     fn min_sel(self, other: Self) -> Self;
     fn max_sel(self, other: Self) -> Self;
+    /// Whether some component has `!(self ≤ other)` (a NaN on either side, or `self > other`).
+    fn any_not_le(self, other: Self) -> bool;
 }
 
 impl SelMinMax for glam::Vec3A {
@@ -143,6 +148,21 @@ impl SelMinMax for glam::Vec3A {
             glam::Vec3A::select(self.cmpgt(other), self, other)
         }
     }
+    #[inline(always)]
+    fn any_not_le(self, other: Self) -> bool {
+        // `cmpnleps` and a mask test: one instruction fewer than negating `cmple(..).all()`.
+        #[cfg(all(target_arch = "x86_64", target_feature = "sse2"))]
+        {
+            use std::arch::x86_64::{_mm_cmpnle_ps, _mm_movemask_ps};
+            // SAFETY: SSE2 is enabled (the cfg above); the intrinsics only read registers.
+            let mask = unsafe { _mm_movemask_ps(_mm_cmpnle_ps(self.into(), other.into())) };
+            mask & 0b111 != 0
+        }
+        #[cfg(not(all(target_arch = "x86_64", target_feature = "sse2")))]
+        {
+            !self.cmple(other).all()
+        }
+    }
 }
 
 impl SelMinMax for glam::DVec3 {
@@ -157,42 +177,56 @@ impl SelMinMax for glam::DVec3 {
         let m = |a: f64, b: f64| if a > b { a } else { b };
         glam::DVec3::new(m(self.x, other.x), m(self.y, other.y), m(self.z, other.z))
     }
+    #[inline(always)]
+    fn any_not_le(self, other: Self) -> bool {
+        !self.cmple(other).all()
+    }
 }
 
 /// The prescribed slab rule: `(hit, t_near, t_far)`.
 ///
-/// With no parallel axis the three slabs run at once and without data-dependent branches:
-/// `lo = min_sel(a, b)`, `hi = max_sel(b, a)` per axis (a NaN in `a` lands in `hi`, one in
-/// `b` in `lo`, so `lo ≤ hi` on every axis is false exactly when a NaN appeared), then
-/// `t_near = max_sel(max_sel(lo_z, lo_y), max_sel(lo_x, t_min))` — the rule's sequential
-/// `max_sel(lo_z, max_sel(lo_y, max_sel(lo_x, t_min)))` reassociated: both return the
-/// earliest (in the order `t_min`, x, y, z) of the largest values, so they agree bit for bit,
-/// signed zeros included — and likewise `t_far`.
+/// The three slabs run at once: `lo = min_sel(a, b)`, `hi = max_sel(b, a)` per axis (a NaN in
+/// `a` lands in `hi`, one in `b` in `lo`, so `lo ≤ hi` on every axis is false exactly when a
+/// NaN appeared), then `t_near = max_sel(max_sel(lo_z, lo_y), max_sel(lo_x, t_min))` — the
+/// rule's sequential `max_sel(lo_z, max_sel(lo_y, max_sel(lo_x, t_min)))` reassociated: both
+/// return the earliest (in the order `t_min`, x, y, z) of the largest values, so they agree
+/// bit for bit, signed zeros included — and likewise `t_far`.
 ///
-/// On `Vec3A` each axis is widened as the rule says (one vector operation for all three)
-/// and the per-axis `lo ≤ hi` also catches the `∞ − ∞` of widening an overflowed parameter.
-/// On the scalar `DVec3` the two reduced values are widened instead: the widening
-/// `x ↦ x − |x|·G` is monotone and keeps the sign of zero, so the earliest largest widened
-/// value is the widening of the earliest largest one (same bits), and a NaN from widening
-/// `±∞` appears there exactly when it appears on some axis (checked by `lo ≤ hi` after the
-/// widening).
+/// On `Vec3A` each axis is widened as the rule says (one vector operation for all three) and
+/// the parallel mask is not read: a parallel axis (`1/dᵢ = ±∞`) whose origin lies strictly
+/// inside the slab gives `lo = −∞`, `hi = +∞` (no constraint, which is the rule's answer, and
+/// `±∞` never changes the bits of `t_near`/`t_far`); every other parallel case makes a NaN
+/// (`0·∞` for an origin on a face, `∞ − ∞` when widening `±∞` for an origin outside, or a NaN
+/// `1/dᵢ`), so some `lo ≤ hi` fails. That failure — also a NaN input or an overflowed slab
+/// parameter — is rare, and only then does the per-axis form run, which applies the parallel
+/// mask and gives the rule's answer. On the scalar `DVec3` (with no parallel axis) the two
+/// reduced values are widened instead: the widening `x ↦ x − |x|·G` is monotone and keeps the
+/// sign of zero, so the earliest largest widened value is the widening of the earliest largest
+/// one (same bits), and a NaN from widening `±∞` appears there exactly when it appears on some
+/// axis (checked by `lo ≤ hi` after the widening).
 #[inline(always)]
 fn slabs_core(ray: &Ray, b: &Aabb) -> (bool, Real, Real) {
-    let p = ray.parallel;
-    if !(p[0] | p[1] | p[2]) {
+    if <Vec3 as SelMinMax>::SIMD {
         let a = (b.min - ray.origin) * ray.inv_dir;
         let c = (b.max - ray.origin) * ray.inv_dir;
         let lo = a.min_sel(c);
         let hi = c.max_sel(a);
-        if <Vec3 as SelMinMax>::SIMD {
-            let lo = lo - lo.abs() * SLAB_WIDENING;
-            let hi = hi + hi.abs() * SLAB_WIDENING;
-            let tn = fmax(fmax(lo.z, lo.y), fmax(lo.x, ray.t_min));
-            let tf = fmin(fmin(hi.z, hi.y), fmin(hi.x, ray.t_max));
-            // Both tests without a branch: a hit/miss branch here is mispredicted about half
-            // the time at a 50% hit rate on data the predictor has not learned.
-            return ((tn <= tf) & lo.cmple(hi).all(), tn, tf);
+        let lo = lo - lo.abs() * SLAB_WIDENING;
+        let hi = hi + hi.abs() * SLAB_WIDENING;
+        let tn = fmax(fmax(lo.z, lo.y), fmax(lo.x, ray.t_min));
+        let tf = fmin(fmin(hi.z, hi.y), fmin(hi.x, ray.t_max));
+        if lo.any_not_le(hi) {
+            return slabs_core_parallel(ray, b);
         }
+        // No hit/miss branch: it would be mispredicted about half the time at a 50% hit rate
+        // on data the predictor has not learned.
+        return (tn <= tf, tn, tf);
+    }
+    if !ray.any_parallel() {
+        let a = (b.min - ray.origin) * ray.inv_dir;
+        let c = (b.max - ray.origin) * ray.inv_dir;
+        let lo = a.min_sel(c);
+        let hi = c.max_sel(a);
         let ordered = lo.cmple(hi).all();
         let lm = fmax(fmax(lo.z, lo.y), lo.x);
         let hm = fmin(fmin(hi.z, hi.y), hi.x);
@@ -205,7 +239,8 @@ fn slabs_core(ray: &Ray, b: &Aabb) -> (bool, Real, Real) {
     slabs_core_parallel(ray, b)
 }
 
-/// [`slabs_core`] for a ray with a parallel axis, axis by axis.
+/// [`slabs_core`] axis by axis: for a ray with a parallel axis, and (on `Vec3A`) whenever a
+/// slab gave a NaN.
 ///
 /// Rare, but inlined all the same: it makes no call, and a call here (even a cold one) would
 /// clobber every vector register of the usual calling convention, so a caller's loop keeping
@@ -226,8 +261,9 @@ fn slabs_core_parallel(ray: &Ray, b: &Aabb) -> (bool, Real, Real) {
 /// with the conservative rule shared with the batch kernels.
 ///
 /// The rule, exactly: `t_near = t_min`, `t_far = t_max`; for each axis `i`, if
-/// `ray.parallel[i]` the origin must lie in the slab (`min_i ≤ o_i ≤ max_i`, false on NaN) and
-/// the slab adds no constraint; otherwise `a = (min_i − o_i)·inv_i`, `b = (max_i − o_i)·inv_i`,
+/// `ray.parallel[i]` the origin must lie in the closed slab between `min_i` and `max_i`
+/// (`min_i ≤ o_i ≤ max_i`, or `max_i ≤ o_i ≤ min_i` for an inverted box; false on NaN) and the
+/// slab adds no constraint; otherwise `a = (min_i − o_i)·inv_i`, `b = (max_i − o_i)·inv_i`,
 /// `lo = min(a, b) − |min(a, b)|·G`, `hi = max(a, b) + |max(a, b)|·G` with
 /// `G =` [`SLAB_WIDENING`], `t_near = max(t_near, lo)`, `t_far = min(t_far, hi)`. Hit iff
 /// `t_near ≤ t_far`, at `t = t_near`.
@@ -238,8 +274,8 @@ fn slabs_core_parallel(ray: &Ray, b: &Aabb) -> (bool, Real, Real) {
 /// component is marked parallel by [`Ray`] and so only its origin test applies. A direction
 /// component whose reciprocal overflows (`|dᵢ| < 1/Real::MAX`) counts as parallel. A slab
 /// whose entry overflows to `+∞` (or exit to `−∞`) makes the widening NaN: no hit. An
-/// inverted box (`min > max`, only through the fields) is empty on a parallel axis, and on a
-/// moving axis the rule uses the slab between the two values. The rule does not special-case
+/// inverted box (`min > max`, only through the fields) is the box spanned by its corners: on
+/// every axis the rule uses the slab between the two values. The rule does not special-case
 /// an interval holding no finite `t`: with every axis parallel, `[+∞, +∞]` reports `t = +∞`.
 ///
 /// **Conservative**, not exact: never misses a true hit (for direction components that are

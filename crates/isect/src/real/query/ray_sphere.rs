@@ -174,11 +174,19 @@ fn quad<T: Fp>(o: [T; 3], d: [T; 3], c: [T; 3], r: T) -> Option<Quad<T>> {
     gate(f, d, dot(d, d), dot(f, f), dot(f, d), r)
 }
 
-/// [`quad`] for the twin's own vectors, with the vector unit's dot products.
+/// [`quad`] for a ray and a sphere of the twin, with the vector unit's dot products (`d·d`
+/// precomputed by the ray).
 #[inline(always)]
-fn quad_vec(o: Vec3, d: Vec3, c: Vec3, r: Real) -> Option<Quad<Real>> {
-    let f = o - c;
-    gate(f.to_array(), d.to_array(), d.dot(d), f.dot(f), f.dot(d), r)
+fn quad_vec(ray: &Ray, c: Vec3, r: Real) -> Option<Quad<Real>> {
+    let (f, d) = (ray.origin - c, ray.dir);
+    gate(
+        f.to_array(),
+        d.to_array(),
+        ray.dir_len2(),
+        f.dot(f),
+        f.dot(d),
+        r,
+    )
 }
 
 #[inline(always)]
@@ -462,7 +470,7 @@ pub fn algebraic(ray: &Ray, s: &Sphere) -> Option<RayHit> {
     if !(s.radius >= 0.0) || !(t_min <= t_max) {
         return None;
     }
-    let Some(qd) = quad_vec(ray.origin, ray.dir, s.center, s.radius) else {
+    let Some(qd) = quad_vec(ray, s.center, s.radius) else {
         return slow(ray, s).map(|(t, _)| RayHit { t });
     };
     match algebraic_core(&qd, t_min, t_max) {
@@ -493,7 +501,7 @@ pub fn algebraic_interval(ray: &Ray, s: &Sphere) -> Option<(Real, Real)> {
     if !(s.radius >= 0.0) || !(t_min <= t_max) {
         return None;
     }
-    let Some(qd) = quad_vec(ray.origin, ray.dir, s.center, s.radius) else {
+    let Some(qd) = quad_vec(ray, s.center, s.radius) else {
         return slow(ray, s);
     };
     match algebraic_core(&qd, t_min, t_max) {
@@ -533,7 +541,8 @@ pub fn geometric(ray: &Ray, s: &Sphere) -> Option<RayHit> {
     let f = ray.origin - s.center;
     let d = ray.dir;
     let r = s.radius;
-    let a = d.dot(d);
+    // `d·d`, precomputed by the ray (the same bits as `d.dot(d)`).
+    let a = ray.dir_len2();
     let phi = f.dot(f);
     let beta = f.dot(d);
     let rho = r * r;
@@ -544,46 +553,49 @@ pub fn geometric(ray: &Ray, s: &Sphere) -> Option<RayHit> {
     // −E for Δ: the bound of `Quad::delta`, negated once (a negative factor, so the miss
     // test is a single comparison).
     let e_dn = -<Real as Fp>::C_DELTA * q;
-    // The lower magnitude gate of `gate` (false on NaN): below it the bounds do not hold.
-    let lower = fmin(a, sum) >= <Real as Fp>::A_MIN;
+    // The lower magnitude gate of `gate` (false on NaN): below it the bounds do not hold, and
+    // every such input takes the slow path.
+    if !(fmin(a, sum) >= <Real as Fp>::A_MIN) {
+        return geometric_other(ray, s);
+    }
     // Δ < −E: the line misses the ball (of radius |r|), so every segment of it misses, for
     // any interval and any sign of the radius. Without the upper gate this is still certain:
     // with `q` finite every intermediate is finite except possibly `β²` (then `Δ` is `+∞`
     // or NaN and the test fails), since `|aγ| ≤ a·(f·f + r²)` rounds to at most `q`; with
     // `q = ∞` the bound is `−∞` and the test fails.
-    if lower & (delta < e_dn) {
+    if delta < e_dn {
         return None;
     }
-    // One test for everything the fast path needs, so that every other input leaves through
-    // a single out-of-line call: the common ray `[0, ∞)` and a non-negative radius (by their
-    // bits: `t_min = +0`, `t_max = +∞`, the radius's sign bit clear; a NaN radius fails
-    // `lower`, `r = −0` takes the slow path), the rest of `gate` (`q ≤ BIG`), `Δ > E`
-    // (certainly positive) and `|γ| > E_γ` (the origin certainly inside or outside).
-    let sign = Real::NEG_INFINITY.to_bits() ^ Real::INFINITY.to_bits();
-    let common = (ray.t_min.to_bits()
-        | (ray.t_max.to_bits() ^ Real::INFINITY.to_bits())
-        | (r.to_bits() & sign))
-        == 0;
-    let e_g = <Real as Fp>::C_GAMMA * sum;
-    let fast = lower & common & (-delta < e_dn) & (q <= <Real as Fp>::BIG) & (gamma.abs() > e_g);
+    // One test for what the fast path needs, so that every other input leaves through a
+    // single out-of-line call: the common ray `[0, ∞)` (by the bits: `t_min = +0`,
+    // `t_max = +∞`), a radius that is not negative (`r = −0` is the radius 0 on every path;
+    // NaN fails the gate above), the rest of `gate` (`q ≤ BIG`) and `Δ > E` (certainly
+    // positive).
+    let common = (ray.t_min.to_bits() | (ray.t_max.to_bits() ^ Real::INFINITY.to_bits())) == 0;
+    let fast = common & (r >= 0.0) & (-delta < e_dn) & (q <= <Real as Fp>::BIG);
     if !fast {
         return geometric_other(ray, s);
     }
-    if gamma < 0.0 {
-        // The origin is inside (the book's `l² ≤ r²`): hit at `t_min`.
+    let e_g = <Real as Fp>::C_GAMMA * sum;
+    if gamma > e_g {
+        // Certainly outside, and Δ > E with γ > 0 certifies the sign of β (β² ≥ Δ >
+        // C_BETA·Q): behind (the book's `s < 0` rejection) or the entry ahead, the `Enter`
+        // arm of `geometric_bounded` (its `min` with `t_max = +∞` is the identity: `t0` is
+        // finite inside the gate).
+        if !(beta < 0.0) {
+            return None;
+        }
+        let t0 = (-beta - delta.sqrt()) / a;
+        return Some(RayHit {
+            t: fmax(t0, ray.t_min),
+        });
+    }
+    if gamma < -e_g {
+        // Certainly inside (the book's `l² ≤ r²`): hit at `t_min`.
         return Some(RayHit { t: ray.t_min });
     }
-    // Outside, and Δ > E with γ > 0 certifies the sign of β (β² ≥ Δ > C_BETA·Q): behind
-    // (the book's `s < 0` rejection) or the entry ahead, the `Enter` arm of
-    // `geometric_bounded` (its `min` with `t_max = +∞` is the identity: `t0` is finite inside
-    // the gate).
-    if !(beta < 0.0) {
-        return None;
-    }
-    let t0 = (-beta - delta.sqrt()) / a;
-    Some(RayHit {
-        t: fmax(t0, ray.t_min),
-    })
+    // The origin is within the filter's bound of the surface.
+    geometric_other(ray, s)
 }
 
 /// [`geometric_bounded`] for the inputs [`geometric`]'s fast path does not take.
@@ -639,7 +651,7 @@ fn geometric_bounded(ray: &Ray, s: &Sphere) -> Option<RayHit> {
     if !(s.radius >= 0.0) || !(t_min <= t_max) {
         return None;
     }
-    let Some(qd) = quad_vec(ray.origin, ray.dir, s.center, s.radius) else {
+    let Some(qd) = quad_vec(ray, s.center, s.radius) else {
         return slow_hit(ray, s);
     };
     match geometric_core(&qd, t_min, t_max) {
