@@ -191,6 +191,25 @@ macro_rules! twin {
                     prop_assert!(!intersects_exact(&ray, &s));
                 }
 
+                /// A radius of `−0` is the radius 0 (a point), on the fast path and off it: the
+                /// same answers as `+0`, and the reference's. Half the rays aim at the centre (exactly
+                /// where the rounding to the twin allows), so that some hit.
+                #[test]
+                fn signed_zero_radius_is_radius_zero(c in case(), aim in any::<bool>()) {
+                    let mut c2 = Case { r: 0.0, ..c.clone() };
+                    if aim {
+                        // Rounded to the twin (the reference sees the values the twin sees).
+                        let r = |x: f64| x as Real as f64;
+                        c2.d = [r(c.c[0] - c.o[0]), r(c.c[1] - c.o[1]), r(c.c[2] - c.o[2])];
+                    }
+                    let (ray, mut s) = build(&c2);
+                    let rf = reference(&c2);
+                    check_hit("geometric r=+0", &c2, &rf, geometric(&ray, &s))?;
+                    let plus = (geometric(&ray, &s), algebraic(&ray, &s));
+                    s.radius = -0.0;
+                    prop_assert_eq!((geometric(&ray, &s), algebraic(&ray, &s)), plus, "{:?}", c2);
+                }
+
                 /// `t_min = −0` (same interval as `+0`, but not the fast path's bit pattern)
                 /// and bounded intervals agree with the reference through every path.
                 #[test]
