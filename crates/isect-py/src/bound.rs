@@ -503,7 +503,7 @@ fn body_of(bv: &Any<'_>) -> PyResult<Option<crate::t64::bound::Body>> {
     crate::t64::bound::body(&kind, &args).map(Some)
 }
 
-/// `(volume, area, mean_width)` of a result object (see [`body_of`]), or `None` when the
+/// `(volume, area, mean_width)` of a result object (a box, sphere or hull), or `None` when the
 /// Python layer must take the general path.
 #[pyfunction]
 pub fn bound_measures_of<'py>(py: Python<'py>, bv: &Any<'py>) -> PyResult<Option<Any<'py>>> {
@@ -515,8 +515,8 @@ pub fn bound_measures_of<'py>(py: Python<'py>, bv: &Any<'py>) -> PyResult<Option
     Ok(Some(PyTuple::new(py, [v, a, w])?.into_any()))
 }
 
-/// `(point, ray, plane)` of two result objects (see [`body_of`]), or `None` when the Python
-/// layer must take the general path.
+/// `(point, ray, plane)` of two result objects (boxes, spheres or hulls), or `None` when the
+/// Python layer must take the general path.
 #[pyfunction]
 pub fn bound_hit_probability_of<'py>(
     py: Python<'py>,

@@ -50,7 +50,7 @@ pub mod t64 {
 /// turn it off to compare with the one-at-a-time query functions).
 static USE_BATCH: AtomicBool = AtomicBool::new(true);
 
-/// See [`USE_BATCH`].
+/// Whether the SIMD batch drivers are on (see `USE_BATCH`).
 #[inline]
 pub fn use_batch() -> bool {
     USE_BATCH.load(Ordering::Relaxed)

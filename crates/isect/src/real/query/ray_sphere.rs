@@ -531,7 +531,7 @@ pub fn algebraic_interval(ray: &Ray, s: &Sphere) -> Option<(Real, Real)> {
 /// for every interval, needs only `Δ` and its bound, and is the common way to miss, so at a
 /// 50% hit rate half the calls end after one filtered sign. For the common ray `[0, ∞)` the
 /// remaining tests are the book's in the order "outside and ahead → entry", "inside →
-/// `t_min`"; other intervals take [`geometric_core`]'s certified version of the book's
+/// `t_min`"; other intervals take a certified version of the book's
 /// order. Degenerate and non-finite input as [`algebraic`].
 ///
 /// **Exact decision** (each rejection is a filtered sign; see the module docs). `t` within the

@@ -413,24 +413,25 @@ const THIN_SEEDS: usize = 6;
 /// passes over all points (RTR4 §22.3.4).
 ///
 /// 1. The scan (AABB, non-finite check); one pass writes a centred, power-of-two-scaled `f32`
-///    copy of the points; the principal frame of (a sample of) the copy ([`pca_frame`]); one
-///    pass over the copy finds the points extreme along 24 directions fixed in that frame (the
-///    26-DOP's 13 and 11 more) and the width along each.
+///    copy of the points; the principal frame of the copy (the covariance of an index-strided
+///    sample of at most 1024 points, axis signs by third moments); one pass over the copy
+///    finds the points extreme along 24 directions fixed in that frame (the 26-DOP's 13 and 11
+///    more) and the width along each.
 /// 2. Seeds: one frame per triangle of DiTO's ditetrahedron (its normal, ranked by the best of
-///    its edge frames), interleaved with the [`THIN_SEEDS`] sampled directions of least width
+///    its edge frames), interleaved with the six sampled directions of least width
 ///    as normals (none when the extremal points are collinear). With
 ///    `T = clamp(n / 96, 16, 40)` turns allowed (`n` the number of points), the first
 ///    `max(2, T/2)` of those, and the world axes, are turned exactly about their normal
-///    (rotating calipers on the subset projected along it); the best [`DESCENTS`] turned seeds
+///    (rotating calipers on the subset projected along it); the best two turned seeds
 ///    are refined by coordinate descent, each step the exact best rotation about one box axis,
 ///    with what is left of the budget.
-/// 3. A box pass over all points ([`final_box`]: `f32` on the copy, then exact on the few
+/// 3. A box pass over all points (`f32` on the copy, then exact on the few
 ///    points that can be extreme) gives the points on the box's six faces; any that were not in
-///    the subset join it and the refinement runs again, at most [`ROUNDS`] times (and no
+///    the subset join it and the refinement runs again, at most twice (and no
 ///    further box pass when the axes did not change).
 /// 4. The AABB instead, if its area is smaller.
 ///
-/// Linear time: the scan, the copy, the extremal pass and at most `1 + ROUNDS` box passes,
+/// Linear time: the scan, the copy, the extremal pass and at most three box passes,
 /// plus a refinement of at most 40 turns (and two per round at least) on a subset of at most
 /// 60 points; nothing depends on the input beyond its size and its points.
 /// Approximate fit. Because the sampled directions turn with the points, the quality hardly
