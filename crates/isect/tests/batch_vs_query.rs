@@ -105,9 +105,9 @@ macro_rules! twin {
     };
 }
 
-/// Signed zeros, faces through the origin, flat boxes, parallel axes and NaN fields: the
-/// query's slab rule and the batch formula agree bit for bit on every combination (the
-/// query reduces the three slabs in a different association, which must not change which
+/// Signed zeros, faces through the origin, flat and inverted boxes, parallel axes and NaN
+/// fields: the query's slab rule and the batch formula agree bit for bit on every combination
+/// (the query reduces the three slabs in a different association, which must not change which
 /// of several equal values — `+0` or `−0` — comes out).
 macro_rules! slab_ties {
     ($name:ident, $m:ident) => {
@@ -122,8 +122,10 @@ macro_rules! slab_ties {
             // rotated so that the tie can sit on any of x, y, z.
             let o_v: [Real; 4] = [-1.0, -0.0, 0.0, 1.0];
             let d_v: [Real; 4] = [-1.0, -0.0, 0.0, 1.0];
-            let lo_v: [Real; 3] = [-1.0, -0.0, 0.0];
-            let hi_v: [Real; 3] = [-0.0, 0.0, 1.0];
+            // 2 and −2 make inverted slabs (min > max), which the rule takes as the slab
+            // between the two values on parallel and moving axes alike.
+            let lo_v: [Real; 4] = [-1.0, -0.0, 0.0, 2.0];
+            let hi_v: [Real; 4] = [-2.0, -0.0, 0.0, 1.0];
             let others: [(Real, Real, Real, Real); 6] = [
                 (0.0, 1.0, -1.0, 1.0),
                 (0.0, -1.0, -1.0, 1.0),

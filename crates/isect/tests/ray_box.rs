@@ -471,44 +471,115 @@ macro_rules! twin {
                         _ => {}
                     }
                     let g = 2.0 * (3.0 * (Real::EPSILON / 2.0) / (1.0 - 3.0 * (Real::EPSILON / 2.0)));
-                    let (mut tnear, mut tfar) = (ray.t_min, ray.t_max);
-                    let mut miss = false;
-                    let o = [ray.origin.x, ray.origin.y, ray.origin.z];
-                    let inv = [ray.inv_dir.x, ray.inv_dir.y, ray.inv_dir.z];
-                    let bmin = [b.min.x, b.min.y, b.min.z];
-                    let bmax = [b.max.x, b.max.y, b.max.z];
-                    for i in 0..3 {
-                        if ray.parallel[i] {
-                            let (lo, hi) = (bmin[i].min(bmax[i]), bmin[i].max(bmax[i]));
-                            if o[i] < lo || o[i] > hi || o[i].is_nan() || bmin[i].is_nan() || bmax[i].is_nan() {
-                                miss = true;
-                            }
-                        } else {
-                            let a = (bmin[i] - o[i]) * inv[i];
-                            let c = (bmax[i] - o[i]) * inv[i];
-                            if a.is_nan() || c.is_nan() {
-                                miss = true;
-                                continue;
-                            }
-                            let (lo, hi) = (a.min(c), a.max(c));
-                            let lo = lo - lo.abs() * g;
-                            let hi = hi + hi.abs() * g;
-                            if lo.is_nan() || hi.is_nan() {
-                                miss = true;
-                                continue;
-                            }
-                            tnear = tnear.max(lo);
-                            tfar = tfar.min(hi);
+                    prop_assert_eq!(g, SLAB_WIDENING);
+                    let want = slab_rule(&ray, &b);
+                    prop_assert_eq!(slabs(&ray, &b).map(|h| h.t.to_bits()), want.map(|w| w.0.to_bits()), "{:?} {:?}", r, b);
+                    prop_assert_eq!(
+                        slabs_interval(&ray, &b).map(|(a, c)| (a.to_bits(), c.to_bits())),
+                        want.map(|(a, c)| (a.to_bits(), c.to_bits()))
+                    );
+                }
+            }
+
+            /// The slab rule of `slabs` written literally, one axis at a time: `(t_near, t_far)`
+            /// on a hit. Each `max`/`min` keeps the earlier value on a tie (so the bits of a
+            /// signed zero are the rule's).
+            fn slab_rule(ray: &Ray, b: &Aabb) -> Option<(Real, Real)> {
+                let (mut tnear, mut tfar) = (ray.t_min, ray.t_max);
+                let mut miss = false;
+                let o = [ray.origin.x, ray.origin.y, ray.origin.z];
+                let inv = [ray.inv_dir.x, ray.inv_dir.y, ray.inv_dir.z];
+                let bmin = [b.min.x, b.min.y, b.min.z];
+                let bmax = [b.max.x, b.max.y, b.max.z];
+                for i in 0..3 {
+                    if ray.parallel[i] {
+                        let (lo, hi) = (bmin[i].min(bmax[i]), bmin[i].max(bmax[i]));
+                        if o[i] < lo || o[i] > hi || o[i].is_nan() || bmin[i].is_nan() || bmax[i].is_nan() {
+                            miss = true;
+                        }
+                    } else {
+                        let a = (bmin[i] - o[i]) * inv[i];
+                        let c = (bmax[i] - o[i]) * inv[i];
+                        if a.is_nan() || c.is_nan() {
+                            miss = true;
+                            continue;
+                        }
+                        let (lo, hi) = if a < c { (a, c) } else { (c, a) };
+                        let lo = lo - lo.abs() * SLAB_WIDENING;
+                        let hi = hi + hi.abs() * SLAB_WIDENING;
+                        if lo.is_nan() || hi.is_nan() {
+                            miss = true;
+                            continue;
+                        }
+                        if lo > tnear {
+                            tnear = lo;
+                        }
+                        if hi < tfar {
+                            tfar = hi;
                         }
                     }
-                    let want = if !miss && !ray.t_min.is_nan() && !ray.t_max.is_nan() && tnear <= tfar { Some(tnear) } else { None };
-                    prop_assert_eq!(g, SLAB_WIDENING);
-                    prop_assert_eq!(slabs(&ray, &b).map(|h| h.t), want, "{:?} {:?}", r, b);
-                    if let Some((tn, tf)) = slabs_interval(&ray, &b) {
-                        prop_assert_eq!(Some(tn), want);
-                        prop_assert_eq!(tf, tfar);
-                    }
                 }
+                let hit = !miss && !ray.t_min.is_nan() && !ray.t_max.is_nan() && tnear <= tfar;
+                hit.then_some((tnear, tfar))
+            }
+
+            /// The rule on special values in every field, axis by axis: zero, signed zero,
+            /// subnormal and huge direction components (a reciprocal that overflows makes the
+            /// axis parallel), origins on, inside and outside each slab, infinite and NaN box
+            /// bounds, inverted boxes, and intervals with infinite or signed-zero ends. Bit for
+            /// bit, `t_near` and `t_far` included.
+            #[test]
+            fn slabs_rule_on_special_values() {
+                let tiny = Real::MIN_POSITIVE / 4.0;
+                let dirs = [0.0, -0.0, 1.0, -1.0, 0.5, -3.0, tiny, -tiny, 1e30, Real::NAN];
+                let coords = [-1.0, 0.0, -0.0, 0.5, 1.0, 2.0, Real::INFINITY, Real::NEG_INFINITY, Real::NAN, 1e30];
+                let origins = [-1.0, 0.0, -0.0, 0.5, 1.0, 2.0, 1e30, -1e30];
+                let ts = [(0.0, Real::INFINITY), (-0.0, Real::INFINITY), (0.0, 0.0), (0.25, 0.75),
+                          (Real::NEG_INFINITY, Real::INFINITY), (-2.0, -0.0), (0.0, Real::NAN)];
+                let mut state = 0x2545_f491_4f6c_dd1du64;
+                let mut pick = |n: usize| {
+                    state ^= state << 13;
+                    state ^= state >> 7;
+                    state ^= state << 17;
+                    (state % n as u64) as usize
+                };
+                let mut hits = 0;
+                let mut parallel = 0;
+                for _ in 0..200_000 {
+                    let mut d = [0.0; 3];
+                    let mut o = [0.0; 3];
+                    let mut mn = [0.0; 3];
+                    let mut mx = [0.0; 3];
+                    for k in 0..3 {
+                        d[k] = dirs[pick(dirs.len())];
+                        o[k] = origins[pick(origins.len())];
+                        mn[k] = coords[pick(coords.len())];
+                        mx[k] = coords[pick(coords.len())];
+                    }
+                    let (t0, t1) = ts[pick(ts.len())];
+                    let ray = Ray::new_unchecked(
+                        Vec3::new(o[0], o[1], o[2]),
+                        Vec3::new(d[0], d[1], d[2]),
+                        t0,
+                        t1,
+                    );
+                    let b = Aabb { min: Vec3::new(mn[0], mn[1], mn[2]), max: Vec3::new(mx[0], mx[1], mx[2]) };
+                    let want = slab_rule(&ray, &b);
+                    hits += want.is_some() as usize;
+                    parallel += ray.any_parallel() as usize;
+                    assert_eq!(
+                        slabs_interval(&ray, &b).map(|(a, c)| (a.to_bits(), c.to_bits())),
+                        want.map(|(a, c)| (a.to_bits(), c.to_bits())),
+                        "{ray:?} {b:?}"
+                    );
+                    assert_eq!(slabs(&ray, &b).map(|h| h.t.to_bits()), want.map(|w| w.0.to_bits()));
+                }
+                // The sweep reaches both answers and the parallel cases.
+                assert!(hits > 2_000 && parallel > 50_000, "{hits} hits, {parallel} parallel");
+            }
+
+            proptest! {
+                #![proptest_config(ProptestConfig::with_cases(2500))]
 
                 /// Exact scaling by powers of two changes nothing but t.
                 #[test]
