@@ -242,6 +242,83 @@ macro_rules! twin {
                 }
             }
 
+            /// Special values in every field, exactly representable in both twins: signed
+            /// zeros, powers of two from subnormal (in `f32`) to huge, origins and centres
+            /// that put the origin on the sphere, radius ±0, and NaN or infinite fields. Finite
+            /// input must match the rational reference (decision, `t` within the bound, `t_min`
+            /// exactly when starting inside); anything non-finite or a negative radius gives no
+            /// hit. Every method, with `ray_cast` equal to `geometric`.
+            #[test]
+            fn special_values_sweep() {
+                let p2 = |k: i32| 2f64.powi(k);
+                let coords = [0.0, -0.0, 1.0, -1.0, 0.5, 3.0, -2.0, p2(-70), p2(-140), p2(40), -p2(60)];
+                let dirs = [0.0, -0.0, 1.0, -1.0, 0.25, p2(-20), p2(-75), -p2(-140), p2(30)];
+                let radii = [0.0, -0.0, 1.0, 0.5, 2.0, p2(-70), p2(40), -1.0, f64::NAN, f64::INFINITY];
+                let ts = [(0.0, f64::INFINITY), (-0.0, f64::INFINITY), (0.0, 1.0), (1.0, 1.0),
+                          (f64::NEG_INFINITY, f64::INFINITY), (-3.0, 0.0), (2.0, 1.0)];
+                let mut state = 0x9e37_79b9_7f4a_7c15u64;
+                let mut pick = |n: usize| {
+                    state ^= state << 13;
+                    state ^= state >> 7;
+                    state ^= state << 17;
+                    (state % n as u64) as usize
+                };
+                let mut hits = 0;
+                for i in 0..60_000 {
+                    let mut c = Case { o: [0.0; 3], d: [0.0; 3], c: [0.0; 3], r: 0.0, t_min: 0.0, t_max: 0.0 };
+                    for k in 0..3 {
+                        c.o[k] = coords[pick(coords.len())];
+                        c.d[k] = dirs[pick(dirs.len())];
+                        c.c[k] = coords[pick(coords.len())];
+                    }
+                    c.r = radii[pick(radii.len())];
+                    (c.t_min, c.t_max) = ts[pick(ts.len())];
+                    if i % 4 == 0 {
+                        // The origin on the sphere: one unit from the centre along an axis.
+                        c.r = 1.0;
+                        c.o = c.c;
+                        c.o[pick(3)] += if pick(2) == 0 { 1.0 } else { -1.0 };
+                    }
+                    if i % 97 == 0 {
+                        c.o[pick(3)] = [f64::NAN, f64::INFINITY][pick(2)];
+                    }
+                    // The reference sees the values the twin sees (2^40 + 1 is not an f32).
+                    let r = |x: &mut f64| *x = *x as Real as f64;
+                    c.o.iter_mut().chain(c.d.iter_mut()).chain(c.c.iter_mut()).for_each(r);
+                    r(&mut c.r);
+                    let (ray, s) = build(&c);
+                    let g = geometric(&ray, &s);
+                    assert_eq!(s.ray_cast(&ray), g);
+                    let finite = c.o.iter().chain(&c.d).chain(&c.c).all(|x| x.is_finite())
+                        && c.r.is_finite()
+                        && !c.t_min.is_nan()
+                        && !c.t_max.is_nan();
+                    if !finite || c.r < 0.0 || c.t_min > c.t_max {
+                        assert_eq!(g, None, "{c:?}");
+                        assert_eq!(algebraic(&ray, &s), None, "{c:?}");
+                        assert!(!intersects_exact(&ray, &s), "{c:?}");
+                        continue;
+                    }
+                    let rf = reference(&c);
+                    hits += rf.hit as usize;
+                    assert_eq!(intersects_exact(&ray, &s), rf.hit, "{c:?}");
+                    for (what, h) in [("geometric", g), ("algebraic", algebraic(&ray, &s))] {
+                        match h {
+                            // An entry beyond the largest finite value rounds to ±∞ (a
+                            // subnormal direction on an infinite interval).
+                            Some(h) if h.t.is_infinite() && !rf.start_inside => {
+                                let big = q(Real::MAX as f64);
+                                let huge = big.clone() * big.clone();
+                                let (lo, hi) = if h.t < 0.0 { (-huge, -big) } else { (big, huge) };
+                                assert!(rf.entry_in(&lo, &hi), "{what}: t={} {c:?} {}", h.t, rf.describe());
+                            }
+                            _ => check_hit(what, &c, &rf, h).unwrap(),
+                        }
+                    }
+                }
+                assert!(hits > 3_000, "{hits} hits");
+            }
+
             fn ray(o: [f64; 3], d: [f64; 3], t_min: f64, t_max: f64) -> Ray {
                 Ray::new_unchecked(v(o), v(d), t_min as Real, t_max as Real)
             }
