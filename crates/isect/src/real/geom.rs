@@ -38,8 +38,9 @@ fn finite(x: Real, what: &'static str) -> Result<(), GeomError> {
 /// It carries what the tests precompute per ray (§22.5, "precomputation"): the reciprocal
 /// direction, a mask of the axes on which the ray is parallel, i.e. where `1/dir` is not
 /// finite (a zero component, or one so small that its reciprocal overflows), whether any axis
-/// is, and `dir·dir`. Slab code uses the mask instead of multiplying `0 × ∞`; the sphere tests
-/// use `dir·dir`. `dir` need not be unit length: `t` is measured in multiples of `dir`.
+/// is, and `dir·dir`. Slab code uses the mask where it would otherwise multiply `0 × ∞` (the
+/// `f32` query's vector path lets that NaN appear and then takes the per-axis form); the
+/// sphere tests use `dir·dir`. `dir` need not be unit length: `t` is measured in multiples of `dir`.
 ///
 /// `inv_dir`, `parallel` and the two private values ([`Ray::any_parallel`],
 /// [`Ray::dir_len2`]) are derived from `dir` by the constructors: change `dir` by building a

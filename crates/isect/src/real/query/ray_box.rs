@@ -35,10 +35,11 @@
 //!
 //! ## Degenerate and non-finite input
 //! A flat box (`min = max` on an axis) is a rectangle, segment or point and is hit only by
-//! segments that touch it. A zero direction makes the segment the point `o`. An inverted box
-//! (`min > max`) is empty. For the exact methods, a NaN or infinite coordinate anywhere, or an
-//! empty interval (`t_min > t_max`, `t_min = +∞` or `t_max = −∞`), gives no hit. The slab
-//! rule's own treatment is documented on [`slabs`].
+//! segments that touch it. A zero direction makes the segment the point `o`. For the exact
+//! methods an inverted box (`min > max`) is empty, and a NaN or infinite coordinate anywhere,
+//! or an empty interval (`t_min > t_max`, `t_min = +∞` or `t_max = −∞`), gives no hit. The
+//! slab rule's own treatment (an inverted box is the box spanned by its corners) is
+//! documented on [`slabs`].
 
 use super::super::geom::{Aabb, ConvexPolyhedron, Kdop, Obb, Ray, RayHit};
 use super::super::{Real, Vec3};
@@ -118,8 +119,6 @@ trait SelMinMax: Copy {
     const SIMD: bool;
     fn min_sel(self, other: Self) -> Self;
     fn max_sel(self, other: Self) -> Self;
-    /// Whether some component has `!(self ≤ other)` (a NaN on either side, or `self > other`).
-    fn any_not_le(self, other: Self) -> bool;
 }
 
 impl SelMinMax for glam::Vec3A {
@@ -148,21 +147,6 @@ impl SelMinMax for glam::Vec3A {
             glam::Vec3A::select(self.cmpgt(other), self, other)
         }
     }
-    #[inline(always)]
-    fn any_not_le(self, other: Self) -> bool {
-        // `cmpnleps` and a mask test: one instruction fewer than negating `cmple(..).all()`.
-        #[cfg(all(target_arch = "x86_64", target_feature = "sse2"))]
-        {
-            use std::arch::x86_64::{_mm_cmpnle_ps, _mm_movemask_ps};
-            // SAFETY: SSE2 is enabled (the cfg above); the intrinsics only read registers.
-            let mask = unsafe { _mm_movemask_ps(_mm_cmpnle_ps(self.into(), other.into())) };
-            mask & 0b111 != 0
-        }
-        #[cfg(not(all(target_arch = "x86_64", target_feature = "sse2")))]
-        {
-            !self.cmple(other).all()
-        }
-    }
 }
 
 impl SelMinMax for glam::DVec3 {
@@ -176,10 +160,6 @@ impl SelMinMax for glam::DVec3 {
     fn max_sel(self, other: Self) -> Self {
         let m = |a: f64, b: f64| if a > b { a } else { b };
         glam::DVec3::new(m(self.x, other.x), m(self.y, other.y), m(self.z, other.z))
-    }
-    #[inline(always)]
-    fn any_not_le(self, other: Self) -> bool {
-        !self.cmple(other).all()
     }
 }
 
@@ -215,7 +195,7 @@ fn slabs_core(ray: &Ray, b: &Aabb) -> (bool, Real, Real) {
         let hi = hi + hi.abs() * SLAB_WIDENING;
         let tn = fmax(fmax(lo.z, lo.y), fmax(lo.x, ray.t_min));
         let tf = fmin(fmin(hi.z, hi.y), fmin(hi.x, ray.t_max));
-        if lo.any_not_le(hi) {
+        if !lo.cmple(hi).all() {
             return slabs_core_parallel(ray, b);
         }
         // No hit/miss branch: it would be mispredicted about half the time at a 50% hit rate
