@@ -162,7 +162,7 @@ macro_rules! fuzz_twin {
             if ray_box::slabs_exact(&ray, &aabb)
                 && aabb.min.cmple(aabb.max).all()
                 && ray.t_min <= ray.t_max
-                && ray.dir != Vec3::ZERO
+                && ray.dir() != Vec3::ZERO
             {
                 assert!(
                     ray_box::slabs(&ray, &aabb).is_some(),

@@ -133,7 +133,7 @@ macro_rules! bench_twin {
                 // reciprocal: no parallel-axis or NaN rule, no widening. A calibration of
                 // this machine, not a method: the default row should be near it.
                 let naive = |r: &Ray, b: &Aabb| -> Option<Real> {
-                    let (o, inv) = (r.origin, r.inv_dir);
+                    let (o, inv) = (r.origin, r.inv_dir());
                     let (mut tn, mut tf) = (r.t_min, r.t_max);
                     for k in 0..3 {
                         let t1 = (b.min[k] - o[k]) * inv[k];

@@ -47,8 +47,8 @@ macro_rules! bench_twin {
         #[inline(always)]
         fn naive(r: &Ray, s: &Sphere) -> Option<Real> {
             let l = s.center - r.origin;
-            let a = r.dir.dot(r.dir);
-            let sd = l.dot(r.dir);
+            let a = r.dir().dot(r.dir());
+            let sd = l.dot(r.dir());
             let l2 = l.dot(l);
             let r2 = s.radius * s.radius;
             if sd < 0.0 && l2 > r2 {

@@ -422,7 +422,7 @@ macro_rules! batch_tests {
                     let b = box_of(&c);
                     let got = scalar::ray_aabb(&ray, &b);
                     let want = exact::ray_aabb(
-                        f64x3(ray.origin), f64x3(ray.dir), ray.t_min as f64,
+                        f64x3(ray.origin), f64x3(ray.dir()), ray.t_min as f64,
                         ray.t_max.is_finite().then_some(ray.t_max as f64),
                         f64x3(b.min), f64x3(b.max),
                     );
@@ -444,7 +444,7 @@ macro_rules! batch_tests {
                     let tri = tri_of(&c);
                     let got = scalar::ray_triangle(&ray, &tri);
                     let want = exact::ray_triangle(
-                        f64x3(ray.origin), f64x3(ray.dir), ray.t_min as f64,
+                        f64x3(ray.origin), f64x3(ray.dir()), ray.t_min as f64,
                         ray.t_max.is_finite().then_some(ray.t_max as f64),
                         [f64x3(tri.v0), f64x3(tri.v1), f64x3(tri.v2)],
                     );
@@ -942,7 +942,7 @@ macro_rules! batch_tests {
                         assert_eq!(hit[k], want.is_some(), "{back:?} ray box {k} {:?}", b[k]);
                         assert!(same(t[k], want.map_or(INF, |h| h.t)), "{back:?} ray box {k}: t {}", t[k]);
                         // The scalar query's slab rule gives the same answer on finite input.
-                        if valid(&b[k]) && ray.origin.is_finite() && ray.dir.is_finite() {
+                        if valid(&b[k]) && ray.origin.is_finite() && ray.dir().is_finite() {
                             let q = qr::slabs(ray, &b[k]);
                             assert_eq!(q.map(|h| h.t.to_bits()), want.map(|h| h.t.to_bits()), "ray box {k}");
                         }

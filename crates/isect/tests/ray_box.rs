@@ -488,11 +488,11 @@ macro_rules! twin {
                 let (mut tnear, mut tfar) = (ray.t_min, ray.t_max);
                 let mut miss = false;
                 let o = [ray.origin.x, ray.origin.y, ray.origin.z];
-                let inv = [ray.inv_dir.x, ray.inv_dir.y, ray.inv_dir.z];
+                let inv = [ray.inv_dir().x, ray.inv_dir().y, ray.inv_dir().z];
                 let bmin = [b.min.x, b.min.y, b.min.z];
                 let bmax = [b.max.x, b.max.y, b.max.z];
                 for i in 0..3 {
-                    if ray.parallel[i] {
+                    if ray.parallel()[i] {
                         let (lo, hi) = (bmin[i].min(bmax[i]), bmin[i].max(bmax[i]));
                         if o[i] < lo || o[i] > hi || o[i].is_nan() || bmin[i].is_nan() || bmax[i].is_nan() {
                             miss = true;
@@ -619,7 +619,7 @@ macro_rules! twin {
                 let o = slabs_obb(r, &ob).map(|h| h.t);
                 // from_aabb rounds centre and half-extents: compare with the OBB's own reference.
                 let ax = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
-                let oe = rb::clip(arr(r.origin), arr(r.dir), r.t_min as f64, r.t_max as f64, &rb::obb(arr(ob.center), ax, arr(ob.half)));
+                let oe = rb::clip(arr(r.origin), arr(r.dir()), r.t_min as f64, r.t_max as f64, &rb::obb(arr(ob.center), ax, arr(ob.half)));
                 // The box's six planes, exactly (from_aabb goes through a rounded OBB).
                 let pl = |n: Vec3, d: Real| Plane { normal: n, d };
                 let poly = ConvexPolyhedron {

@@ -547,12 +547,12 @@ macro_rules! twin_tests {
                 let good = down(0.25, 0.25);
                 for r in [
                     Ray::new_unchecked(good.origin, Vec3::ZERO, 0.0, inf),
-                    Ray::new_unchecked(v(nan, 0.25, 5.0), good.dir, 0.0, inf),
+                    Ray::new_unchecked(v(nan, 0.25, 5.0), good.dir(), 0.0, inf),
                     Ray::new_unchecked(good.origin, v(0.0, 0.0, -inf), 0.0, inf),
-                    Ray::new_unchecked(v(0.25, 0.25, inf), good.dir, 0.0, inf),
-                    Ray::new_unchecked(good.origin, good.dir, nan, inf),
-                    Ray::new_unchecked(good.origin, good.dir, 0.0, nan),
-                    Ray::new_unchecked(good.origin, good.dir, inf, inf),
+                    Ray::new_unchecked(v(0.25, 0.25, inf), good.dir(), 0.0, inf),
+                    Ray::new_unchecked(good.origin, good.dir(), nan, inf),
+                    Ray::new_unchecked(good.origin, good.dir(), 0.0, nan),
+                    Ray::new_unchecked(good.origin, good.dir(), inf, inf),
                 ] {
                     assert!(crossings(&r, &poly).is_none(), "{r:?}");
                     assert!(winding_number(&r, &poly).is_none(), "{r:?}");

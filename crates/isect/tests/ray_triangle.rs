@@ -481,7 +481,7 @@ macro_rules! twin_tests {
                 let f = |p: Vec3| [p.x as f64, p.y as f64, p.z as f64];
                 let lo = (ray.t_min > Real::NEG_INFINITY).then_some(ray.t_min as f64);
                 let hi = (ray.t_max < Real::INFINITY).then_some(ray.t_max as f64);
-                rt::ray_triangle(f(ray.origin), f(ray.dir), [f(tri.v0), f(tri.v1), f(tri.v2)], lo, hi)
+                rt::ray_triangle(f(ray.origin), f(ray.dir()), [f(tri.v0), f(tri.v1), f(tri.v2)], lo, hi)
             }
 
             #[test]
@@ -603,7 +603,7 @@ macro_rules! twin_tests {
                 // Behind the origin: only a line hits.
                 let ray = Ray::new(v(0.25, 0.25, -1.0), v(0.0, 0.0, -1.0)).unwrap();
                 assert!(watertight(&ray, &tri).is_none());
-                let line = Ray::with_interval(ray.origin, ray.dir, Real::NEG_INFINITY, Real::INFINITY).unwrap();
+                let line = Ray::with_interval(ray.origin, ray.dir(), Real::NEG_INFINITY, Real::INFINITY).unwrap();
                 assert_eq!(watertight(&line, &tri).unwrap().t, -1.0);
             }
 
@@ -624,15 +624,15 @@ macro_rules! twin_tests {
                 let inf = Real::INFINITY;
                 let rays = [
                     Ray::new_unchecked(good.origin, Vec3::ZERO, 0.0, inf),
-                    Ray::new_unchecked(v(nan, 0.25, 1.0), good.dir, 0.0, inf),
+                    Ray::new_unchecked(v(nan, 0.25, 1.0), good.dir(), 0.0, inf),
                     Ray::new_unchecked(good.origin, v(0.0, nan, -1.0), 0.0, inf),
-                    Ray::new_unchecked(v(inf, 0.25, 1.0), good.dir, 0.0, inf),
+                    Ray::new_unchecked(v(inf, 0.25, 1.0), good.dir(), 0.0, inf),
                     Ray::new_unchecked(good.origin, v(0.0, 0.0, -inf), 0.0, inf),
-                    Ray::new_unchecked(good.origin, good.dir, nan, inf),
-                    Ray::new_unchecked(good.origin, good.dir, 0.0, nan),
-                    Ray::new_unchecked(good.origin, good.dir, inf, inf),
-                    Ray::new_unchecked(good.origin, good.dir, -inf, -inf),
-                    Ray::new_unchecked(good.origin, good.dir, 3.0, 1.0),
+                    Ray::new_unchecked(good.origin, good.dir(), nan, inf),
+                    Ray::new_unchecked(good.origin, good.dir(), 0.0, nan),
+                    Ray::new_unchecked(good.origin, good.dir(), inf, inf),
+                    Ray::new_unchecked(good.origin, good.dir(), -inf, -inf),
+                    Ray::new_unchecked(good.origin, good.dir(), 3.0, 1.0),
                 ];
                 for (i, ray) in rays.iter().enumerate() {
                     assert!(watertight(ray, &tri).is_none(), "ray {i}");

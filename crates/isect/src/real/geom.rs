@@ -40,21 +40,23 @@ fn finite(x: Real, what: &'static str) -> Result<(), GeomError> {
 /// finite (a zero component, or one so small that its reciprocal overflows), whether any axis
 /// is, and `dir·dir`. Slab code uses the mask where it would otherwise multiply `0 × ∞` (the
 /// `f32` query's vector path lets that NaN appear and then takes the per-axis form); the
-/// sphere tests use `dir·dir`. `dir` need not be unit length: `t` is measured in multiples of `dir`.
+/// sphere tests use `dir·dir`. `dir` need not be unit length: `t` is measured in multiples of
+/// `dir`.
 ///
-/// `inv_dir`, `parallel` and the two private values ([`Ray::any_parallel`],
-/// [`Ray::dir_len2`]) are derived from `dir` by the constructors: change `dir` by building a
-/// new ray, never by writing the field. `origin`, `t_min` and `t_max` may be written freely.
+/// The direction and the values derived from it ([`Ray::dir`], [`Ray::inv_dir`],
+/// [`Ray::parallel`], [`Ray::any_parallel`], [`Ray::dir_len2`]) are read through methods and
+/// set only by the constructors, so they always agree; `origin`, `t_min` and `t_max` are
+/// public fields and may be written freely.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Ray {
     /// Where the ray starts (at `t = 0`).
     pub origin: Vec3,
-    /// The direction; non-zero and finite.
-    pub dir: Vec3,
+    /// The direction (read it with [`Ray::dir`]).
+    dir: Vec3,
     /// `1 / dir` per component (`±∞` on parallel axes).
-    pub inv_dir: Vec3,
+    inv_dir: Vec3,
     /// `parallel[i]` is true when `inv_dir[i]` is not finite.
-    pub parallel: [bool; 3],
+    parallel: [bool; 3],
     /// Start of the closed interval of `t` that counts as the ray.
     pub t_min: Real,
     /// End of the closed interval; `+∞` for an unbounded ray.
@@ -113,6 +115,26 @@ impl Ray {
             dir_len2: dir.dot(dir),
             any_parallel: parallel[0] | parallel[1] | parallel[2],
         }
+    }
+
+    /// The direction; non-zero and finite when built by [`Ray::new`] or
+    /// [`Ray::with_interval`].
+    #[inline]
+    pub fn dir(&self) -> Vec3 {
+        self.dir
+    }
+
+    /// `1 / dir` per component (`±∞` on parallel axes), computed once by the constructor.
+    #[inline]
+    pub fn inv_dir(&self) -> Vec3 {
+        self.inv_dir
+    }
+
+    /// `parallel[i]` is true when `inv_dir()[i]` is not finite (a zero component, or one so
+    /// small that its reciprocal overflows), computed once by the constructor.
+    #[inline]
+    pub fn parallel(&self) -> [bool; 3] {
+        self.parallel
     }
 
     /// `dir·dir`, computed once by the constructor (what [`Vec3::dot`] gives, bit for bit).

@@ -25,7 +25,7 @@ pub(super) fn ray_triangle<const W: usize>(
 ) -> u32 {
     #[allow(clippy::let_unit_value)]
     let () = WidthCheck::<W>::OK;
-    let (o, d) = (ray.origin.to_array(), ray.dir.to_array());
+    let (o, d) = (ray.origin.to_array(), ray.dir().to_array());
     let mut m = 0;
     for l in 0..W {
         let (h, t, u, v) = ray_triangle_raw(
@@ -118,7 +118,7 @@ pub(super) fn ray_triangle_many(
     u: &mut [Real],
     v: &mut [Real],
 ) {
-    let (o, d) = (ray.origin.to_array(), ray.dir.to_array());
+    let (o, d) = (ray.origin.to_array(), ray.dir().to_array());
     let outs = hit
         .iter_mut()
         .zip(t.iter_mut())

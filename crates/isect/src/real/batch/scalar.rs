@@ -74,12 +74,12 @@ pub(super) fn sub3(a: [Real; 3], b: [Real; 3]) -> [Real; 3] {
 #[inline(always)]
 pub(super) fn ray_aabb_raw(ray: &Ray, min: [Real; 3], max: [Real; 3]) -> (bool, Real) {
     let o = ray.origin.to_array();
-    let inv = ray.inv_dir.to_array();
+    let inv = ray.inv_dir().to_array();
     let mut tnear = ray.t_min;
     let mut tfar = ray.t_max;
     let mut ok = true;
     for i in 0..3 {
-        if ray.parallel[i] {
+        if ray.parallel()[i] {
             // The slab between the two values, in either order (as on a moving axis); a NaN
             // bound lands in `lo` or `hi` and fails its comparison.
             let (lo, hi) = (min_sel(min[i], max[i]), max_sel(max[i], min[i]));
@@ -106,7 +106,7 @@ pub(super) fn ray_aabb_raw(ray: &Ray, min: [Real; 3], max: [Real; 3]) -> (bool, 
 /// ray/box kernel evaluates per lane (RTR4 §22.7.1).
 ///
 /// With `tnear = t_min`, `tfar = t_max`, for each axis `i`: on an axis where the ray is
-/// parallel (`ray.parallel[i]`) the box is missed unless `o_i` lies between `min_i` and
+/// parallel (`ray.parallel()[i]`) the box is missed unless `o_i` lies between `min_i` and
 /// `max_i` (`min_i ≤ o_i ≤ max_i`, or `max_i ≤ o_i ≤ min_i` for an inverted box); otherwise
 /// `a = (min_i − o_i)·inv_i`, `b = (max_i − o_i)·inv_i`, `lo = min(a, b) − |min(a, b)|·G`,
 /// `hi = max(a, b) + |max(a, b)|·G` with `G = 2γ₃` ([`SLAB_WIDEN`]), `tnear = max(tnear,
@@ -114,7 +114,7 @@ pub(super) fn ray_aabb_raw(ray: &Ray, min: [Real; 3], max: [Real; 3]) -> (bool, 
 /// the origin is inside).
 ///
 /// Degenerate input: a flat box is a closed rectangle and is hit by a ray lying in its
-/// plane; an axis counts as parallel exactly when `ray.parallel[i]` says so (`1/d_i` not
+/// plane; an axis counts as parallel exactly when `ray.parallel()[i]` says so (`1/d_i` not
 /// finite, so a subnormal `d_i` is treated as zero); NaN in a box field or the ray → miss
 /// (see the module's NaN rule); an overflow to ±∞ in `(min − o)·inv` on huge coordinates
 /// may make an `∞ − ∞` and so a miss.
@@ -183,7 +183,7 @@ pub(super) fn ray_triangle_raw(
 pub fn ray_triangle(ray: &Ray, tri: &Triangle) -> Option<TriangleHit> {
     let (hit, t, u, v) = ray_triangle_raw(
         ray.origin.to_array(),
-        ray.dir.to_array(),
+        ray.dir().to_array(),
         ray.t_min,
         ray.t_max,
         tri.v0.to_array(),

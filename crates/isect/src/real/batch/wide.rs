@@ -29,7 +29,7 @@ pub(super) struct SlabRay<S: Simd> {
 impl<S: Simd<E = Real>> SlabRay<S> {
     #[inline(always)]
     pub(super) fn new(s: S, ray: &Ray) -> Self {
-        let (o, inv) = (ray.origin.to_array(), ray.inv_dir.to_array());
+        let (o, inv) = (ray.origin.to_array(), ray.inv_dir().to_array());
         Self {
             ov: [s.splat(o[0]), s.splat(o[1]), s.splat(o[2])],
             iv: [s.splat(inv[0]), s.splat(inv[1]), s.splat(inv[2])],
@@ -37,7 +37,7 @@ impl<S: Simd<E = Real>> SlabRay<S> {
             tmax: s.splat(ray.t_max),
             g: s.splat(SLAB_WIDEN),
             inf: s.splat(Real::INFINITY),
-            parallel: ray.parallel,
+            parallel: ray.parallel(),
         }
     }
 
@@ -137,7 +137,7 @@ pub(super) fn ray_triangle<S: Simd<E = Real>, const W: usize>(
 ) -> u32 {
     #[allow(clippy::let_unit_value)]
     let () = WidthCheck::<W>::OK;
-    let (o, d) = (ray.origin.to_array(), ray.dir.to_array());
+    let (o, d) = (ray.origin.to_array(), ray.dir().to_array());
     let ov = [s.splat(o[0]), s.splat(o[1]), s.splat(o[2])];
     let dv = [s.splat(d[0]), s.splat(d[1]), s.splat(d[2])];
     let (tmin, tmax) = (s.splat(ray.t_min), s.splat(ray.t_max));

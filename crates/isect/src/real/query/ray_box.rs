@@ -187,8 +187,8 @@ impl SelMinMax for glam::DVec3 {
 #[inline(always)]
 fn slabs_core(ray: &Ray, b: &Aabb) -> (bool, Real, Real) {
     if <Vec3 as SelMinMax>::SIMD {
-        let a = (b.min - ray.origin) * ray.inv_dir;
-        let c = (b.max - ray.origin) * ray.inv_dir;
+        let a = (b.min - ray.origin) * ray.inv_dir();
+        let c = (b.max - ray.origin) * ray.inv_dir();
         let lo = a.min_sel(c);
         let hi = c.max_sel(a);
         let lo = lo - lo.abs() * SLAB_WIDENING;
@@ -203,8 +203,8 @@ fn slabs_core(ray: &Ray, b: &Aabb) -> (bool, Real, Real) {
         return (tn <= tf, tn, tf);
     }
     if !ray.any_parallel() {
-        let a = (b.min - ray.origin) * ray.inv_dir;
-        let c = (b.max - ray.origin) * ray.inv_dir;
+        let a = (b.min - ray.origin) * ray.inv_dir();
+        let c = (b.max - ray.origin) * ray.inv_dir();
         let lo = a.min_sel(c);
         let hi = c.max_sel(a);
         let ordered = lo.cmple(hi).all();
@@ -228,8 +228,8 @@ fn slabs_core(ray: &Ray, b: &Aabb) -> (bool, Real, Real) {
 /// in memory on every iteration.
 #[inline(always)]
 fn slabs_core_parallel(ray: &Ray, b: &Aabb) -> (bool, Real, Real) {
-    let p = ray.parallel;
-    let (o, inv) = (ray.origin, ray.inv_dir);
+    let p = ray.parallel();
+    let (o, inv) = (ray.origin, ray.inv_dir());
     let (mut tn, mut tf) = (ray.t_min, ray.t_max);
     let ok = slab_axis(o.x, inv.x, b.min.x, b.max.x, p[0], &mut tn, &mut tf)
         & slab_axis(o.y, inv.y, b.min.y, b.max.y, p[1], &mut tn, &mut tf)
@@ -241,7 +241,7 @@ fn slabs_core_parallel(ray: &Ray, b: &Aabb) -> (bool, Real, Real) {
 /// with the conservative rule shared with the batch kernels.
 ///
 /// The rule, exactly: `t_near = t_min`, `t_far = t_max`; for each axis `i`, if
-/// `ray.parallel[i]` the origin must lie in the closed slab between `min_i` and `max_i`
+/// `ray.parallel()[i]` the origin must lie in the closed slab between `min_i` and `max_i`
 /// (`min_i ≤ o_i ≤ max_i`, or `max_i ≤ o_i ≤ min_i` for an inverted box; false on NaN) and the
 /// slab adds no constraint; otherwise `a = (min_i − o_i)·inv_i`, `b = (max_i − o_i)·inv_i`,
 /// `lo = min(a, b) − |min(a, b)|·G`, `hi = max(a, b) + |max(a, b)|·G` with
@@ -354,7 +354,7 @@ pub fn slabs_exact(ray: &Ray, b: &Aabb) -> bool {
 /// `|t|·G + MIN_POSITIVE` (`G = 2γ₃`, with slack for the moving itself) lands on the safe side.
 #[inline(always)]
 fn slabs_quick(ray: &Ray, b: &Aabb) -> Option<bool> {
-    let inv = Vec3::ONE / ray.dir;
+    let inv = Vec3::ONE / ray.dir();
     let tiny = Vec3::splat(Real::MIN_POSITIVE);
     if !(b.min.cmple(b.max).all() & inv.is_finite() & inv.abs().cmpge(tiny).all()) {
         return None;
@@ -390,7 +390,7 @@ fn slabs_exact_full(ray: &Ray, b: &Aabb) -> bool {
         return false;
     }
     let o = super::super::to_f64x3(ray.origin);
-    let d = super::super::to_f64x3(ray.dir);
+    let d = super::super::to_f64x3(ray.dir());
     let mn = super::super::to_f64x3(b.min);
     let mx = super::super::to_f64x3(b.max);
     if !(finite3(o) && finite3(d) && finite3(mn) && finite3(mx)) {
@@ -614,7 +614,7 @@ fn exact_clip(ray: &Ray, hs: &[HalfSpace]) -> Option<(Option<Rational>, Option<R
         return None;
     }
     let o = q3(ray.origin)?;
-    let d = q3(ray.dir)?;
+    let d = q3(ray.dir())?;
     let mut lo = if t_min.is_finite() {
         Some(rational(t_min)?)
     } else {
@@ -734,7 +734,7 @@ pub fn slabs_obb_interval(ray: &Ray, b: &Obb) -> Option<(Real, Real)> {
         return None;
     }
     let mut cl = Clip::new(ray.t_min, ray.t_max);
-    let (o, d) = (ray.origin, ray.dir);
+    let (o, d) = (ray.origin, ray.dir());
     let p = b.center - o;
     let (pa, da) = (p.abs(), d.abs());
     let half = [b.half.x, b.half.y, b.half.z];
@@ -798,7 +798,7 @@ pub fn kdop_interval<const N: usize>(ray: &Ray, k: &Kdop<N>) -> Option<(Real, Re
         return None;
     }
     let mut cl = Clip::new(ray.t_min, ray.t_max);
-    let (o, d) = (ray.origin, ray.dir);
+    let (o, d) = (ray.origin, ray.dir());
     let (oa, da) = (o.abs(), d.abs());
     for i in 0..N {
         let n = Kdop::<N>::normal(i);
@@ -857,7 +857,7 @@ pub fn convex_polyhedron_interval(ray: &Ray, p: &ConvexPolyhedron) -> Option<(Re
         return None;
     }
     let mut cl = Clip::new(ray.t_min, ray.t_max);
-    let (o, d) = (ray.origin, ray.dir);
+    let (o, d) = (ray.origin, ray.dir());
     let (oa, da) = (o.abs(), d.abs());
     for pl in &p.planes {
         let n = pl.normal;
@@ -964,9 +964,9 @@ impl SlopeRay {
     /// point (hits a box containing the origin).
     pub fn new(ray: &Ray) -> SlopeRay {
         let o = ray.origin.to_array();
-        let d = ray.dir.to_array();
+        let d = ray.dir().to_array();
         let valid = ray.origin.is_finite()
-            && ray.dir.is_finite()
+            && ray.dir().is_finite()
             && ray.t_min <= ray.t_max
             && ray.t_min < Real::INFINITY
             && ray.t_max > Real::NEG_INFINITY;
@@ -1018,8 +1018,8 @@ impl SlopeRay {
         }
         SlopeRay {
             origin: ray.origin,
-            dir: ray.dir,
-            inv_dir: ray.inv_dir,
+            dir: ray.dir(),
+            inv_dir: ray.inv_dir(),
             t_min: ray.t_min,
             t_max: ray.t_max,
             seg_lo: Vec3::new(lo[0], lo[1], lo[2]),

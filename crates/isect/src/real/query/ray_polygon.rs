@@ -119,7 +119,7 @@ fn polygon_cast(ray: &Ray, poly: &Polygon, rule: Rule) -> Option<RayHit> {
     }
     let n = poly.plane.normal;
     let dp = poly.plane.d;
-    let (o, d) = (ray.origin, ray.dir);
+    let (o, d) = (ray.origin, ray.dir());
     let an = n.abs();
     let dd = n.dot(d);
     let e_d = 2.0 * EPS * an.dot(d.abs()) + 4.0 * ETA;
@@ -229,7 +229,7 @@ fn polygon_exact(ray: &Ray, poly: &Polygon, rule: Rule) -> Option<RayHit> {
     let n = q3(to_f64x3(poly.plane.normal))?;
     let dp = rational(poly.plane.d as f64)?;
     let o = q3(to_f64x3(ray.origin))?;
-    let d = q3(to_f64x3(ray.dir))?;
+    let d = q3(to_f64x3(ray.dir()))?;
     let dd = qdot(&n, &d);
     let sd = sign_rational(&dd);
     if sd == 0 {

@@ -178,7 +178,7 @@ fn quad<T: Fp>(o: [T; 3], d: [T; 3], c: [T; 3], r: T) -> Option<Quad<T>> {
 /// precomputed by the ray).
 #[inline(always)]
 fn quad_vec(ray: &Ray, c: Vec3, r: Real) -> Option<Quad<Real>> {
-    let (f, d) = (ray.origin - c, ray.dir);
+    let (f, d) = (ray.origin - c, ray.dir());
     gate(
         f.to_array(),
         d.to_array(),
@@ -539,7 +539,7 @@ pub fn algebraic_interval(ray: &Ray, s: &Sphere) -> Option<(Real, Real)> {
 #[inline]
 pub fn geometric(ray: &Ray, s: &Sphere) -> Option<RayHit> {
     let f = ray.origin - s.center;
-    let d = ray.dir;
+    let d = ray.dir();
     let r = s.radius;
     // `d·d`, precomputed by the ray (the same bits as `d.dot(d)`).
     let a = ray.dir_len2();
@@ -695,14 +695,14 @@ fn decide_exact(ray: &Ray, s: &Sphere) -> Verdict {
         || !(t_min <= t_max)
         || !r.is_finite()
         || non_finite(ray.origin)
-        || non_finite(ray.dir)
+        || non_finite(ray.dir())
         || non_finite(s.center)
     {
         return Verdict::Miss;
     }
     let (o, d, c) = (
         super::super::to_f64x3(ray.origin),
-        super::super::to_f64x3(ray.dir),
+        super::super::to_f64x3(ray.dir()),
         super::super::to_f64x3(s.center),
     );
     if let Some(qd) = quad(o, d, c, r) {
@@ -810,7 +810,7 @@ fn slow(ray: &Ray, s: &Sphere) -> Option<(Real, Real)> {
     let (t_min, t_max) = (ray.t_min as f64, ray.t_max as f64);
     let (t0, t1) = roots_f64(
         super::super::to_f64x3(ray.origin),
-        super::super::to_f64x3(ray.dir),
+        super::super::to_f64x3(ray.dir()),
         super::super::to_f64x3(s.center),
         s.radius as f64,
     );

@@ -62,7 +62,7 @@ use glam::Vec3Swizzles;
 pub fn moller_trumbore(ray: &Ray, tri: &Triangle) -> Option<TriangleHit> {
     let e1 = tri.v1 - tri.v0;
     let e2 = tri.v2 - tri.v0;
-    let q = ray.dir.cross(e2);
+    let q = ray.dir().cross(e2);
     let mut a = e1.dot(q);
     if !(a != 0.0) {
         return None;
@@ -70,7 +70,7 @@ pub fn moller_trumbore(ray: &Ray, tri: &Triangle) -> Option<TriangleHit> {
     let s = ray.origin - tri.v0;
     let r = s.cross(e1);
     let mut u = s.dot(q);
-    let mut v = ray.dir.dot(r);
+    let mut v = ray.dir().dot(r);
     let mut t = e2.dot(r);
     if a < 0.0 {
         a = -a;
@@ -112,7 +112,7 @@ fn mt_accept(a: Real, u: Real, v: Real, t: Real, ray: &Ray) -> Option<TriangleHi
 pub fn moller_trumbore_culling(ray: &Ray, tri: &Triangle) -> Option<TriangleHit> {
     let e1 = tri.v1 - tri.v0;
     let e2 = tri.v2 - tri.v0;
-    let q = ray.dir.cross(e2);
+    let q = ray.dir().cross(e2);
     let a = e1.dot(q);
     if !(a > 0.0) {
         return None;
@@ -120,7 +120,7 @@ pub fn moller_trumbore_culling(ray: &Ray, tri: &Triangle) -> Option<TriangleHit>
     let s = ray.origin - tri.v0;
     let r = s.cross(e1);
     let u = s.dot(q);
-    let v = ray.dir.dot(r);
+    let v = ray.dir().dot(r);
     let t = e2.dot(r);
     mt_accept(a, u, v, t, ray)
 }
@@ -174,12 +174,12 @@ impl PrecomputedTriangle {
 /// the [`PrecomputedTriangle`] was built from.
 #[inline]
 pub fn with_normal(ray: &Ray, tri: &PrecomputedTriangle) -> Option<TriangleHit> {
-    let mut a = -tri.n.dot(ray.dir);
+    let mut a = -tri.n.dot(ray.dir());
     if !(a != 0.0) {
         return None;
     }
     let s = ray.origin - tri.v0;
-    let m = s.cross(ray.dir);
+    let m = s.cross(ray.dir());
     let mut u = m.dot(tri.e2);
     let mut v = -m.dot(tri.e1);
     let mut t = tri.n.dot(s);
@@ -276,7 +276,7 @@ impl WatertightRay {
     /// Prepares a ray: dominant axis, winding swap and shear constants (see the type's doc).
     #[inline]
     pub fn new(ray: &Ray) -> Self {
-        let d = ray.dir;
+        let d = ray.dir();
         let ad = d.abs();
         let kz = if ad.x >= ad.y {
             if ad.x >= ad.z {
