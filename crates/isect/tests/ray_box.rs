@@ -536,13 +536,8 @@ macro_rules! twin {
                 let origins = [-1.0, 0.0, -0.0, 0.5, 1.0, 2.0, 1e30, -1e30];
                 let ts = [(0.0, Real::INFINITY), (-0.0, Real::INFINITY), (0.0, 0.0), (0.25, 0.75),
                           (Real::NEG_INFINITY, Real::INFINITY), (-2.0, -0.0), (0.0, Real::NAN)];
-                let mut state = 0x2545_f491_4f6c_dd1du64;
-                let mut pick = |n: usize| {
-                    state ^= state << 13;
-                    state ^= state >> 7;
-                    state ^= state << 17;
-                    (state % n as u64) as usize
-                };
+                let mut stream = gen::Pick(0x2545_f491_4f6c_dd1du64);
+                let mut pick = |n: usize| stream.index(n);
                 let mut hits = 0;
                 let mut parallel = 0;
                 for _ in 0..200_000 {

@@ -256,13 +256,8 @@ macro_rules! twin {
                 let radii = [0.0, -0.0, 1.0, 0.5, 2.0, p2(-70), p2(40), -1.0, f64::NAN, f64::INFINITY];
                 let ts = [(0.0, f64::INFINITY), (-0.0, f64::INFINITY), (0.0, 1.0), (1.0, 1.0),
                           (f64::NEG_INFINITY, f64::INFINITY), (-3.0, 0.0), (2.0, 1.0)];
-                let mut state = 0x9e37_79b9_7f4a_7c15u64;
-                let mut pick = |n: usize| {
-                    state ^= state << 13;
-                    state ^= state >> 7;
-                    state ^= state << 17;
-                    (state % n as u64) as usize
-                };
+                let mut stream = gen::Pick(0x9e37_79b9_7f4a_7c15u64);
+                let mut pick = |n: usize| stream.index(n);
                 let mut hits = 0;
                 for i in 0..60_000 {
                     let mut c = Case { o: [0.0; 3], d: [0.0; 3], c: [0.0; 3], r: 0.0, t_min: 0.0, t_max: 0.0 };

@@ -127,3 +127,18 @@ pub fn quaternion() -> impl Strategy<Value = [f64; 4]> {
     [-1.0f64..1.0, -1.0f64..1.0, -1.0f64..1.0, -1.0f64..1.0]
         .prop_filter("non-zero", |q| q.iter().map(|x| x * x).sum::<f64>() > 1e-3)
 }
+
+/// A deterministic index stream (xorshift64) for the sweeps over fixed sets of special values:
+/// the same seed gives the same cases on every run and machine.
+pub struct Pick(pub u64);
+
+impl Pick {
+    /// An index in `0..n` (`n > 0`).
+    pub fn index(&mut self, n: usize) -> usize {
+        let s = &mut self.0;
+        *s ^= *s << 13;
+        *s ^= *s >> 7;
+        *s ^= *s << 17;
+        (*s % n as u64) as usize
+    }
+}
