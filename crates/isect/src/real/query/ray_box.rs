@@ -187,10 +187,7 @@ impl SelMinMax for glam::DVec3 {
 #[inline(always)]
 fn slabs_core(ray: &Ray, b: &Aabb) -> (bool, Real, Real) {
     if <Vec3 as SelMinMax>::SIMD {
-        let a = (b.min - ray.origin) * ray.inv_dir();
-        let c = (b.max - ray.origin) * ray.inv_dir();
-        let lo = a.min_sel(c);
-        let hi = c.max_sel(a);
+        let (lo, hi) = slab_params(ray, b);
         let lo = lo - lo.abs() * SLAB_WIDENING;
         let hi = hi + hi.abs() * SLAB_WIDENING;
         let tn = fmax(fmax(lo.z, lo.y), fmax(lo.x, ray.t_min));
@@ -202,11 +199,10 @@ fn slabs_core(ray: &Ray, b: &Aabb) -> (bool, Real, Real) {
         // on data the predictor has not learned.
         return (tn <= tf, tn, tf);
     }
+    // On the scalar `DVec3` the parameters are computed only once no axis is parallel: ahead
+    // of the test they cost the f64 row 60% (4.98 → 8.04 ns at a 50% hit rate).
     if !ray.any_parallel() {
-        let a = (b.min - ray.origin) * ray.inv_dir();
-        let c = (b.max - ray.origin) * ray.inv_dir();
-        let lo = a.min_sel(c);
-        let hi = c.max_sel(a);
+        let (lo, hi) = slab_params(ray, b);
         let ordered = lo.cmple(hi).all();
         let lm = fmax(fmax(lo.z, lo.y), lo.x);
         let hm = fmin(fmin(hi.z, hi.y), hi.x);
@@ -217,6 +213,15 @@ fn slabs_core(ray: &Ray, b: &Aabb) -> (bool, Real, Real) {
         return (ordered & (lm <= hm) & (tn <= tf), tn, tf);
     }
     slabs_core_parallel(ray, b)
+}
+
+/// The unwidened slab parameters of all three axes, ordered per axis: `lo = min_sel(a, b)`,
+/// `hi = max_sel(b, a)` with `a = (min − o)·inv`, `b = (max − o)·inv`.
+#[inline(always)]
+fn slab_params(ray: &Ray, b: &Aabb) -> (Vec3, Vec3) {
+    let a = (b.min - ray.origin) * ray.inv_dir();
+    let c = (b.max - ray.origin) * ray.inv_dir();
+    (a.min_sel(c), c.max_sel(a))
 }
 
 /// [`slabs_core`] axis by axis: for a ray with a parallel axis, and (on `Vec3A`) whenever a
