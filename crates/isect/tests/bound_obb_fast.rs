@@ -433,9 +433,65 @@ macro_rules! twin {
                 }
             }
 
+            /// Flat sets (uneven stars in a plane, with interior points) as supplied and under
+            /// random rotations: the box's area is within 1e-4 of twice the least-area rectangle
+            /// of the points (by brute force over the direction of every pair of points, which
+            /// includes every hull edge). The refinement on an extremal subset alone stopped at
+            /// local optima up to 1.22× on a rotated alligator.
+            #[test]
+            fn flat_sets_get_their_least_rectangle() {
+                let mut s = 0xf1a7u64;
+                for set in 0..4 {
+                    let arms = 5 + set;
+                    let q: Vec<[f64; 2]> = (0..240)
+                        .map(|i| {
+                            let t = lcg(&mut s) * std::f64::consts::TAU;
+                            let spike = (t * arms as f64 / 2.0).cos().abs().powi(8);
+                            let r = if i % 2 == 0 { 1.0 } else { lcg(&mut s) };
+                            let r = r * (0.3 + 2.0 * spike) * (1.0 + 0.2 * set as f64);
+                            [r * t.cos() * 1.7, r * t.sin()]
+                        })
+                        .collect();
+                    let mut least = f64::INFINITY;
+                    for i in 0..q.len() {
+                        for j in 0..i {
+                            let d = [q[j][0] - q[i][0], q[j][1] - q[i][1]];
+                            let l = (d[0] * d[0] + d[1] * d[1]).sqrt();
+                            if l == 0.0 {
+                                continue;
+                            }
+                            let (u, w) = ([d[0] / l, d[1] / l], [-d[1] / l, d[0] / l]);
+                            let (mut a, mut b) = ([f64::INFINITY, f64::NEG_INFINITY], [f64::INFINITY, f64::NEG_INFINITY]);
+                            for p in &q {
+                                let (x, y) = (p[0] * u[0] + p[1] * u[1], p[0] * w[0] + p[1] * w[1]);
+                                a = [a[0].min(x), a[1].max(x)];
+                                b = [b[0].min(y), b[1].max(y)];
+                            }
+                            least = least.min((a[1] - a[0]) * (b[1] - b[0]));
+                        }
+                    }
+                    for k in 0..5 {
+                        let a: Vec<[f64; 3]> = if k == 0 {
+                            q.iter().map(|p| [p[0], p[1], 0.0]).collect()
+                        } else {
+                            let r = random_rot(&mut s);
+                            q.iter().map(|p| apply(&r, [p[0], p[1], 0.0])).collect()
+                        };
+                        let b = fast_checked(&format!("star {set}/{k}"), &a);
+                        let ratio = area(&b) / (2.0 * least);
+                        assert!(
+                            ratio <= 1.0 + 1e-4,
+                            "star {set}, orientation {k}: area {} over twice the least rectangle {least}: {ratio}",
+                            area(&b)
+                        );
+                    }
+                }
+            }
+
             /// The shared meshes, as supplied and under fixed rotations (two for meshes of up
-            /// to 20 000 vertices): containment, flat meshes flat, and the surface area within
-            /// the floor of the tightest box known (mean ≤ 1.04, each ≤ 1.12).
+            /// to 20 000 vertices, sixteen for flat ones): containment, flat meshes flat, and the
+            /// surface area within the floor of the tightest box known (mean ≤ 1.04 over
+            /// the first three orientations of each mesh, each ≤ 1.12, flat ones ≤ 1.001).
             #[test]
             fn shared_meshes_quality() {
                 let files = obj_points::mesh_files();
@@ -449,7 +505,14 @@ macro_rules! twin {
                     let name = path.file_name().unwrap().to_string_lossy().to_string();
                     let base = obj_points::referenced_points(path);
                     let flat = base.iter().all(|x| x[2] == 0.0);
-                    let nrot = if base.len() <= 20_000 { 2 } else { 0 };
+                    // Flat meshes under more rotations: their box must be the least rectangle.
+                    let nrot = if flat {
+                        16
+                    } else if base.len() <= 20_000 {
+                        2
+                    } else {
+                        0
+                    };
                     for k in 0..=nrot {
                         let a: Vec<[f64; 3]> = if k == 0 {
                             base.clone()
@@ -469,7 +532,13 @@ macro_rules! twin {
                             .fold(area(&b), f64::min);
                         let ratio = if best > 0.0 { area(&b) / best } else { 1.0 };
                         assert!(ratio <= 1.12, "{name}, orientation {k}: area ratio {ratio}");
-                        ratios.push(ratio);
+                        assert!(
+                            !flat || ratio <= 1.001,
+                            "flat {name}, orientation {k}: area ratio {ratio}"
+                        );
+                        if !flat || k <= 2 {
+                            ratios.push(ratio);
+                        }
                     }
                 }
                 let mean = ratios.iter().sum::<f64>() / ratios.len() as f64;

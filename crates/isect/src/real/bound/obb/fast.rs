@@ -185,32 +185,155 @@ const PCA_SAMPLE: usize = 1024;
 /// instead of depending on how it sits in the world: the quality no longer varies with the
 /// orientation (up to the rounding of the copy, and any frame when principal values repeat).
 /// The world axes stay among the seeds as well.
-fn pca_frame(c: &Centred) -> [DVec3; 3] {
+fn pca_frame(c: &Centred) -> ([DVec3; 3], [f64; 3]) {
     let n = c.n;
     if n == 0 {
-        return [DVec3::X, DVec3::Y, DVec3::Z];
+        return ([DVec3::X, DVec3::Y, DVec3::Z], [0.0; 3]);
     }
     let stride = n.div_ceil(PCA_SAMPLE);
-    let at = |i: usize| DVec3::new(c.x[i] as f64, c.y[i] as f64, c.z[i] as f64);
-    let sample = (0..n).step_by(stride).map(at);
-    let mut e = sym_eigen(covariance(sample.clone(), 1.0));
-    let mean = sample.clone().fold(DVec3::ZERO, |a, p| a + p) / n.div_ceil(stride) as f64;
-    // Each axis's sign by the third moment along it (a property of the shape, not of its
-    // placement), so the frame does not flip with the rounding.
-    let mut t = [0.0f64; 3];
-    for p in sample {
-        let d = p - mean;
+    let m = raw_moments(c, stride);
+    let k = n.div_ceil(stride) as f64;
+    // Raw moments about the copy's origin (the AABB's centre, coordinates at most about 2),
+    // so the central ones lose only a few digits to cancellation.
+    let mean = DVec3::new(m[0], m[1], m[2]) / k;
+    let mu = [mean.x, mean.y, mean.z];
+    // Second raw moments, indexed by the pair of coordinates.
+    let m2 = |i: usize, j: usize| m[M2[i.min(j)][i.max(j)]];
+    let mut cov = [[0.0f64; 3]; 3];
+    for i in 0..3 {
         for j in 0..3 {
-            let s = d.dot(e[j]);
-            t[j] += s * s * s;
+            cov[i][j] = m2(i, j) - k * mu[i] * mu[j];
         }
     }
-    for j in 0..3 {
-        if t[j] < 0.0 {
-            e[j] = -e[j];
+    let mut e = sym_eigen(cov);
+    // Each axis's sign by the third central moment along it (a property of the shape, not of
+    // its placement), so the frame does not flip with the rounding:
+    // Σ(s − μ)³ = Σs³ − 3μΣs² + 3μ²Σs − kμ³ for s = p·e.
+    for a in e.iter_mut() {
+        let v = [a.x, a.y, a.z];
+        let mut s3 = 0.0;
+        for (t, &(i, j, l)) in M3.iter().enumerate() {
+            s3 += MULT3[t] * v[i] * v[j] * v[l] * m[10 + t];
+        }
+        let mut s2 = 0.0;
+        for i in 0..3 {
+            for j in 0..3 {
+                s2 += v[i] * v[j] * m2(i, j);
+            }
+        }
+        let s1 = a.dot(mean) * k;
+        let u = a.dot(mean);
+        let t = s3 - 3.0 * u * s2 + 3.0 * u * u * s1 - k * u * u * u;
+        if t < 0.0 {
+            *a = -*a;
         }
     }
-    e
+    // The sample's variance (times its size) along each axis.
+    let var = e.map(|a| {
+        let v = [a.x, a.y, a.z];
+        let mut q = 0.0;
+        for i in 0..3 {
+            for j in 0..3 {
+                q += v[i] * v[j] * cov[i][j];
+            }
+        }
+        q
+    });
+    (e, var)
+}
+
+/// Index into [`raw_moments`] of the second moment of coordinates `i ≤ j`.
+const M2: [[usize; 3]; 3] = [[3, 4, 5], [0, 6, 7], [0, 0, 8]];
+/// The third moments' coordinate triples (`i ≤ j ≤ l`), in [`raw_moments`]' order from 10 ...
+const M3: [(usize, usize, usize); 10] = [
+    (0, 0, 0),
+    (0, 0, 1),
+    (0, 0, 2),
+    (0, 1, 1),
+    (0, 1, 2),
+    (0, 2, 2),
+    (1, 1, 1),
+    (1, 1, 2),
+    (1, 2, 2),
+    (2, 2, 2),
+];
+/// ... and how many orderings of each triple the full third-moment tensor holds.
+const MULT3: [f64; 10] = [1.0, 3.0, 3.0, 3.0, 6.0, 3.0, 1.0, 3.0, 3.0, 1.0];
+
+/// Raw moments of every `stride`-th point of the copy, in `f64`, in one pass: the sums of `x`,
+/// `y`, `z` (0–2), of the products of two coordinates (3–8: xx, xy, xz, yy, yz, zz; 9 unused)
+/// and of three ([`M3`]'s order, 10–19). Four points at a time in separate lanes, so the
+/// sums vectorize; each lane sums its points in the same order on every CPU (the AVX2 copy
+/// only runs the lanes side by side, with no fused multiply-add), so the frame is the same
+/// bit for bit.
+fn raw_moments(c: &Centred, stride: usize) -> [f64; 20] {
+    #[cfg(target_arch = "x86_64")]
+    if super::super::simd_ok() {
+        // SAFETY: `simd_ok` checked that this CPU runs AVX2.
+        return unsafe { raw_moments_avx2(c, stride) };
+    }
+    raw_moments_lanes(c, stride)
+}
+
+/// [`raw_moments_lanes`] compiled for AVX2.
+///
+/// # Safety
+/// The CPU must support AVX2.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn raw_moments_avx2(c: &Centred, stride: usize) -> [f64; 20] {
+    raw_moments_lanes(c, stride)
+}
+
+/// The body of [`raw_moments`], inlined into both copies.
+#[inline(always)]
+fn raw_moments_lanes(c: &Centred, stride: usize) -> [f64; 20] {
+    const L: usize = 4;
+    let mut acc = [[0.0f64; L]; 20];
+    let mut i = 0;
+    while i < c.n {
+        // A missing lane is the point 0, which adds nothing to any moment.
+        let mut x = [0.0f64; L];
+        let mut y = [0.0f64; L];
+        let mut z = [0.0f64; L];
+        for l in 0..L {
+            let j = i + l * stride;
+            if j < c.n {
+                x[l] = c.x[j] as f64;
+                y[l] = c.y[j] as f64;
+                z[l] = c.z[j] as f64;
+            }
+        }
+        for l in 0..L {
+            let (x, y, z) = (x[l], y[l], z[l]);
+            let (xx, xy, xz, yy, yz, zz) = (x * x, x * y, x * z, y * y, y * z, z * z);
+            acc[0][l] += x;
+            acc[1][l] += y;
+            acc[2][l] += z;
+            acc[3][l] += xx;
+            acc[4][l] += xy;
+            acc[5][l] += xz;
+            acc[6][l] += yy;
+            acc[7][l] += yz;
+            acc[8][l] += zz;
+            acc[10][l] += xx * x;
+            acc[11][l] += xx * y;
+            acc[12][l] += xx * z;
+            acc[13][l] += yy * x;
+            acc[14][l] += xy * z;
+            acc[15][l] += zz * x;
+            acc[16][l] += yy * y;
+            acc[17][l] += yy * z;
+            acc[18][l] += zz * y;
+            acc[19][l] += zz * z;
+        }
+        i += L * stride;
+    }
+    let mut out = [0.0f64; 20];
+    for k in 0..20 {
+        out[k] = (acc[k][0] + acc[k][1]) + (acc[k][2] + acc[k][3]);
+    }
+    out
 }
 
 /// The exact box with (re-orthonormalized) `axes` around all `points`, as [`finalize`]
@@ -396,12 +519,13 @@ fn descend_budget(
     descend_while(Shape::Points(pts), axes, crit, sc, first, || budget.take(1))
 }
 
-/// One turn of the refinement's budget per this many input points ...
-const POINTS_PER_TURN: usize = 96;
-/// ... but never fewer turns than this ...
-const MIN_TURNS: usize = 16;
-/// ... nor more.
-const MAX_TURNS: usize = 40;
+/// Turns in the refinement's budget, whatever the number of points (a turn costs the same
+/// on the extremal subset whatever `n`). Measured on the 17 shared meshes under 17
+/// orientations (`f64` twin, area over `tight_area`'s): with `clamp(n / 96, 16, 40)` turns
+/// as before, mean 1.0070 and worst 1.0358 (suzanne), teapot (3644 points) at 30 ns per
+/// point; with 12, mean 1.0081 and worst 1.0606 (suzanne), teapot at 17 ns per point; 8 and
+/// 10 gave the same boxes as 12.
+const TURNS: usize = 12;
 /// Seeds descended from (the best after their first turn).
 const DESCENTS: usize = 2;
 /// Rounds of "add the points on the box's faces to the subset, refine again".
@@ -409,20 +533,195 @@ const ROUNDS: usize = 2;
 /// Sampled directions of least width used as seed normals.
 const THIN_SEEDS: usize = 6;
 
+/// A set thinner along its least principal axis than [`FLAT`] times its extent in the plane
+/// is treated as flat.
+const FLAT: f64 = 1.0 / 131_072.0;
+
+/// The box of a flat (or nearly flat) set: the least rectangle of all points projected on
+/// the plane normal to the least principal axis (rotating calipers on their 2-D hull, exact
+/// for that normal), fitted exactly; `None` when the set is not that thin.
+///
+/// Refining on an extremal subset finds only a local optimum of the in-plane rotation (on a
+/// rotated alligator, 1.22× the least area), while for a flat set the exact answer about its
+/// normal costs one projection of the points. The sample's variances pick the candidates
+/// (least variance at most `FLAT²` times the largest); the projection then measures the
+/// thickness of the whole set, and a set thicker than `FLAT` times its projection's
+/// diameter goes back to the general search.
+fn flat_box(
+    points: &[Vec3],
+    sc: &Scan,
+    c: &Centred,
+    frame: [DVec3; 3],
+    var: [f64; 3],
+    crit: ObbCriterion,
+) -> Result<Option<Obb>, BoundError> {
+    if !(var[0] > 0.0 && var[2] <= FLAT * FLAT * var[0]) {
+        return Ok(None);
+    }
+    let ax = [frame[2], frame[0], frame[1]];
+    let f32v = |v: DVec3| [v.x as f32, v.y as f32, v.z as f32];
+    let mut hull = Vec::new();
+    // The thickness along the normal, in the copy's scaled units (as the hull's coordinates).
+    let h = flat_hull(c, [f32v(ax[1]), f32v(ax[2]), f32v(ax[0])], &mut hull) as f64;
+    let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
+    for q in &hull {
+        for k in 0..2 {
+            lo[k] = lo[k].min(q[k]);
+            hi[k] = hi[k].max(q[k]);
+        }
+    }
+    let wide = (hi[0] - lo[0]).max(hi[1] - lo[1]);
+    if !(wide > 0.0 && h <= FLAT * wide) {
+        return Ok(None);
+    }
+    let (_, e) = calipers(&hull, h, crit);
+    let axes = [
+        ax[0],
+        ax[1] * e[0] + ax[2] * e[1],
+        ax[2] * e[0] - ax[1] * e[1],
+    ];
+    // The exact pass over every point (final_box would come to it: the normal is flat).
+    let f = finalize(points, sc, axes)?;
+    let aabb_len = d3(sc.hi) - d3(sc.lo);
+    if less(score_of(aabb_len, crit), score_of(f.len, crit)) {
+        aabb_box(points, sc).map(Some)
+    } else {
+        Ok(Some(f.obb))
+    }
+}
+
+/// The 2-D convex hull of the centred copy projected on `a[0]`, `a[1]` (in `out`, by
+/// [`hull2`] on the points that survive an octagon filter), and the copy's extent along
+/// `a[2]`. The projection and the filter run in `f32` on the copy, lane by lane (the AVX2
+/// copy [`flat_hull_avx2`] computes the same values), so the hull is that of the rounded
+/// projections: it steers the box's orientation only (the box is fitted exactly afterwards).
+fn flat_hull(c: &Centred, a: [[f32; 3]; 3], out: &mut Vec<[f64; 2]>) -> f32 {
+    #[cfg(target_arch = "x86_64")]
+    if super::super::simd_ok() {
+        // SAFETY: `simd_ok` checked that this CPU runs AVX2.
+        return unsafe { flat_hull_avx2(c, a, out) };
+    }
+    flat_hull_lanes(c, a, out)
+}
+
+/// [`flat_hull_lanes`] compiled for AVX2.
+///
+/// # Safety
+/// The CPU must support AVX2.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn flat_hull_avx2(c: &Centred, a: [[f32; 3]; 3], out: &mut Vec<[f64; 2]>) -> f32 {
+    flat_hull_lanes(c, a, out)
+}
+
+/// The body of [`flat_hull`], inlined into both copies.
+#[inline(always)]
+fn flat_hull_lanes(c: &Centred, a: [[f32; 3]; 3], out: &mut Vec<[f64; 2]>) -> f32 {
+    let n = c.n;
+    let proj = |i: usize, k: usize| a[k][0] * c.x[i] + a[k][1] * c.y[i] + a[k][2] * c.z[i];
+    // The octagon's keys: u, −u, v, −v, u + v, −u − v, u − v, v − u.
+    let keys = |u: f32, v: f32| [u, -u, v, -v, u + v, -u - v, u - v, v - u];
+    let mut mx = [[f32::NEG_INFINITY; LANES]; 8];
+    // Per key and lane, the first chunk reaching the lane's maximum.
+    let mut at = [[0u32; LANES]; 8];
+    let (mut wlo, mut whi) = ([f32::INFINITY; LANES], [f32::NEG_INFINITY; LANES]);
+    // The copy is padded with copies of its first point to a multiple of BLK (so of LANES):
+    // whole chunks, and the padding changes no extreme.
+    for (t, ((xs, ys), zs)) in
+        c.x.chunks_exact(LANES)
+            .zip(c.y.chunks_exact(LANES))
+            .zip(c.z.chunks_exact(LANES))
+            .enumerate()
+    {
+        let t = t as u32;
+        for l in 0..LANES {
+            let (x, y, z) = (xs[l], ys[l], zs[l]);
+            let u = a[0][0] * x + a[0][1] * y + a[0][2] * z;
+            let v = a[1][0] * x + a[1][1] * y + a[1][2] * z;
+            let w = a[2][0] * x + a[2][1] * y + a[2][2] * z;
+            let k8 = keys(u, v);
+            for k in 0..8 {
+                let up = k8[k] > mx[k][l];
+                mx[k][l] = if up { k8[k] } else { mx[k][l] };
+                at[k][l] = if up { t } else { at[k][l] };
+            }
+            wlo[l] = if w < wlo[l] { w } else { wlo[l] };
+            whi[l] = if w > whi[l] { w } else { whi[l] };
+        }
+    }
+    let red = |v: &[f32; LANES], f: fn(f32, f32) -> f32, z: f32| v.iter().copied().fold(z, f);
+    let m: [f32; 8] = core::array::from_fn(|k| red(&mx[k], f32::max, f32::NEG_INFINITY));
+    let thick = red(&whi, f32::max, f32::NEG_INFINITY) - red(&wlo, f32::min, f32::INFINITY);
+    out.clear();
+    if n == 0 {
+        return 0.0;
+    }
+    // The first point reaching each maximum: the least index among the lanes that reach it
+    // (the padding's copies of point 0 come after every real point).
+    let ext: [[f32; 2]; 8] = core::array::from_fn(|k| {
+        let mut best = usize::MAX;
+        for l in 0..LANES {
+            if mx[k][l] == m[k] {
+                best = best.min(at[k][l] as usize * LANES + l);
+            }
+        }
+        let i = if best < c.x.len() { best } else { 0 };
+        [proj(i, 0), proj(i, 1)]
+    });
+    // The octagon, counter-clockwise: +u, +u+v, +v, −u+v, −u, −u−v, −v, +u−v.
+    let oct = [
+        ext[0], ext[4], ext[2], ext[7], ext[1], ext[5], ext[3], ext[6],
+    ];
+    let edges: [([f32; 2], [f32; 2]); 8] = core::array::from_fn(|i| {
+        let (p, q) = (oct[i], oct[(i + 1) % 8]);
+        (p, [q[0] - p[0], q[1] - p[1]])
+    });
+    // Keep every point not strictly left of all eight edges (repeated octagon vertices give
+    // zero edges, which keep everything: the filter then only does less).
+    let mut keep: Vec<[f64; 2]> = oct.iter().map(|q| [q[0] as f64, q[1] as f64]).collect();
+    for ((xs, ys), zs) in c.x[..n]
+        .chunks(LANES)
+        .zip(c.y[..n].chunks(LANES))
+        .zip(c.z[..n].chunks(LANES))
+    {
+        let mut out = [false; LANES];
+        let mut uv = [[0.0f32; 2]; LANES];
+        for l in 0..xs.len().min(LANES) {
+            let (x, y, z) = (xs[l], ys[l], zs[l]);
+            let u = a[0][0] * x + a[0][1] * y + a[0][2] * z;
+            let v = a[1][0] * x + a[1][1] * y + a[1][2] * z;
+            for (p, d) in &edges {
+                out[l] |= d[0] * (v - p[1]) - d[1] * (u - p[0]) <= 0.0;
+            }
+            uv[l] = [u, v];
+        }
+        for l in 0..LANES {
+            if out[l] {
+                keep.push([uv[l][0] as f64, uv[l][1] as f64]);
+            }
+        }
+    }
+    hull2(&mut keep, out);
+    thick
+}
+
 /// The default fast OBB: seeds turned and refined on an extremal subset, then corrected by
 /// passes over all points (RTR4 §22.3.4).
 ///
 /// 1. The scan (AABB, non-finite check); one pass writes a centred, power-of-two-scaled `f32`
-///    copy of the points; the principal frame of the copy (the covariance of an index-strided
-///    sample of at most 1024 points, axis signs by third moments); one pass over the copy
-///    finds the points extreme along 24 directions fixed in that frame (the 26-DOP's 13 and 11
-///    more) and the width along each.
+///    copy of the points; the principal frame of the copy (raw second and third moments of an
+///    index-strided sample of at most 1024 points in one pass, axis signs by third central
+///    moments). A set whose sample is flat (least variance at most 2⁻³⁴ times the largest)
+///    and whose projection on the plane normal to the least axis is thinner than 2⁻¹⁷ times
+///    its diameter gets the least-area rectangle of that projection (rotating calipers on its
+///    2-D hull, computed on the copy), fitted exactly, and the steps below are skipped.
+///    Otherwise one pass over the copy finds the points extreme along 24 directions fixed in
+///    the frame (the 26-DOP's 13 and 11 more) and the width along each.
 /// 2. Seeds: one frame per triangle of DiTO's ditetrahedron (its normal, ranked by the best of
 ///    its edge frames), interleaved with the six sampled directions of least width
-///    as normals (none when the extremal points are collinear). With
-///    `T = clamp(n / 96, 16, 40)` turns allowed (`n` the number of points), the first
-///    `max(2, T/2)` of those, and the world axes, are turned exactly about their normal
-///    (rotating calipers on the subset projected along it); the best two turned seeds
+///    as normals (none when the extremal points are collinear). With 12 turns
+///    allowed, the first six of those, and the world axes, are turned exactly about their
+///    normal (rotating calipers on the subset projected along it); the best two turned seeds
 ///    are refined by coordinate descent, each step the exact best rotation about one box axis,
 ///    with what is left of the budget.
 /// 3. A box pass over all points (`f32` on the copy, then exact on the few
@@ -431,23 +730,27 @@ const THIN_SEEDS: usize = 6;
 ///    further box pass when the axes did not change).
 /// 4. The AABB instead, if its area is smaller.
 ///
-/// Linear time: the scan, the copy, the extremal pass and at most three box passes,
-/// plus a refinement of at most 40 turns (and two per round at least) on a subset of at most
-/// 60 points; nothing depends on the input beyond its size and its points.
+/// Linear time: the scan, the copy, the moments, the extremal pass and at most three box
+/// passes, plus a refinement of about a dozen turns (two per round at least) on a subset of
+/// at most 60 points; nothing depends on the input beyond its size and its points. The
+/// refinement's cost is fixed per call (15–20 µs on one core here), so small inputs pay
+/// more per point: suzanne (507 points) about 60 ns per point, beetle (1148) 37, meshes of
+/// 3000 points or more 10–22.
 /// Approximate fit. Because the sampled directions turn with the points, the quality hardly
 /// depends on the orientation. Measured on the 17 shared meshes under 40 random rotations each
-/// (`f64` twin, surface area over the least of `tight_area`, `tight` and this method): every
-/// mesh's mean 1.0000–1.0219, worst 1.0358 (suzanne); suzanne, homer and beetle under 300
-/// rotations: worst 1.0358, 1.0075, 1.0047. With the directions fixed in the world instead,
-/// suzanne exceeded 1.12 in 6 of 300 rotations. No bound is claimed. Containment is exact
-/// (module docs).
-/// Degenerate input (one point, collinear, flat) comes out as for [`dito26`], refined.
+/// (`f64` twin, surface area over `tight_area`'s): mean 1.0084, every mesh's mean at most
+/// 1.0236 (igea), worst 1.0609 (suzanne); flat meshes (alligator, woody) 1.0000, where the
+/// refinement alone had stopped at 1.22 on a rotated alligator. No bound is claimed.
+/// Containment is exact (module docs).
+/// Degenerate input (one point, collinear) comes out as for [`dito26`], refined.
 pub fn fast(points: &[Vec3]) -> Result<Obb, BoundError> {
     let sc = scan(points)?;
     let crit = ObbCriterion::Area;
-    let n = points.len();
     let cen = centred(points, &sc);
-    let frame = pca_frame(&cen);
+    let (frame, var) = pca_frame(&cen);
+    if let Some(f) = flat_box(points, &sc, &cen, frame, var, crit)? {
+        return Ok(f);
+    }
     let dirs: [[f32; 3]; 24] = core::array::from_fn(|j| {
         let d = FAST_DIRS[j];
         let r = frame[0] * d[0] as f64 + frame[1] * d[1] as f64 + frame[2] * d[2] as f64;
@@ -517,13 +820,13 @@ pub fn fast(points: &[Vec3]) -> Result<Obb, BoundError> {
         seeds.extend(thin.get(i));
     }
 
-    let total = (n / POINTS_PER_TURN).clamp(MIN_TURNS, MAX_TURNS);
+    let total = TURNS;
     let reserve = 2 * ROUNDS;
     let mut scratch = Scratch::default();
     let mut budget = Budget {
         left: total as isize,
     };
-    seeds.truncate((total / 2).max(2));
+    seeds.truncate(TURNS / 2);
     // The world axes always (input already aligned: a flat set's normal, an AABB-like box).
     seeds.push((score_of(aabb_len, crit), [DVec3::X, DVec3::Y, DVec3::Z]));
     seeds.push((score_of(aabb_len, crit), [DVec3::Y, DVec3::Z, DVec3::X]));
