@@ -555,7 +555,8 @@ fn flat_box(
     var: [f64; 3],
     crit: ObbCriterion,
 ) -> Result<Option<Obb>, BoundError> {
-    if !(var[0] > 0.0 && var[2] <= FLAT * FLAT * var[0]) {
+    // The copy must be usable (finite, bounded), as for the f32 box pass.
+    if !c.ok || !(var[0] > 0.0 && var[2] <= FLAT * FLAT * var[0]) {
         return Ok(None);
     }
     let ax = [frame[2], frame[0], frame[1]];
