@@ -443,6 +443,65 @@ macro_rules! twin {
                 }
             }
 
+            /// Sets flat up to rounding (uneven stars in a plane, rotated in `f64` and stored in
+            /// the twin, and the same as supplied) get the flat answer before any hull: the same
+            /// area as `tight_of` on the exact hull (whose search treats such a thin hull as
+            /// flat too) to 1e-9 relative, or 64 ε of the twin if larger (`f32`: the two
+            /// normals differ by rounding), for both criteria, with exact containment.
+            #[test]
+            fn sets_flat_up_to_rounding_match_the_hull_search() {
+                let mut s = 0xf1a7_u64;
+                for set in 0..3 {
+                    let arms = 5 + set;
+                    let q: Vec<[f64; 2]> = (0..300)
+                        .map(|i| {
+                            let t = lcg(&mut s) * std::f64::consts::TAU;
+                            let spike = (t * arms as f64 / 2.0).cos().abs().powi(8);
+                            let r = if i % 2 == 0 { 1.0 } else { lcg(&mut s) };
+                            let r = r * (0.3 + 2.0 * spike);
+                            [r * t.cos() * 1.7 + 3.0, r * t.sin() - 1.0]
+                        })
+                        .collect();
+                    for k in 0..4 {
+                        let r = rot([
+                            lcg(&mut s) - 0.5,
+                            lcg(&mut s) - 0.5,
+                            lcg(&mut s) - 0.5,
+                            lcg(&mut s) - 0.5,
+                        ]);
+                        let a: Vec<[f64; 3]> = q
+                            .iter()
+                            .map(|p| {
+                                let p = [p[0], p[1], 0.0];
+                                if k == 0 {
+                                    p
+                                } else {
+                                    apply(&r, p)
+                                }
+                            })
+                            .collect();
+                        let p = pts(&a);
+                        let h = hull_of(&p);
+                        for (crit, b) in [
+                            (ObbCriterion::Volume, obb::tight(&p).unwrap()),
+                            (ObbCriterion::Area, obb::tight_area(&p).unwrap()),
+                        ] {
+                            let name = format!("star {set}/{k} {crit:?}");
+                            check_box(&name, &b, &p);
+                            let via_hull = obb::tight_of(&p, &h, crit).unwrap();
+                            let ratio = area(&b) / area(&via_hull);
+                            let tol = (64.0 * Real::EPSILON as f64).max(1e-9);
+                            assert!(
+                                (ratio - 1.0).abs() <= tol,
+                                "{name}: area {} against {} through the hull",
+                                area(&b),
+                                area(&via_hull)
+                            );
+                        }
+                    }
+                }
+            }
+
             /// The shared meshes under 8 fixed random rotations: the tight boxes' measures do
             /// not depend on the orientation (within 1e-4 relative of the box as supplied):
             /// volume for `tight`, area for `tight_area`; for the flat meshes, whose rotated

@@ -556,7 +556,7 @@ fn flat_box(
     crit: ObbCriterion,
 ) -> Result<Option<Obb>, BoundError> {
     // The copy must be usable (finite, bounded), as for the f32 box pass.
-    if !c.ok || !(var[0] > 0.0 && var[2] <= FLAT * FLAT * var[0]) {
+    if !(c.ok && var[0] > 0.0 && var[2] <= FLAT * FLAT * var[0]) {
         return Ok(None);
     }
     let ax = [frame[2], frame[0], frame[1]];

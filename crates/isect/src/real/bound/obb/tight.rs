@@ -6,18 +6,81 @@ use super::*;
 /// §22.3.4).
 ///
 /// Computes the hull with [`quickhull`] and runs [`tight_of`] with
-/// [`ObbCriterion::Volume`]. See there for the search and its guarantees.
+/// [`ObbCriterion::Volume`]. See there for the search and its guarantees. A set flat up to
+/// rounding (no thicker along its least principal axis than `64·ε` times its largest
+/// coordinate magnitude) skips the hull, whose exact orientation tests are slowest on nearly
+/// coplanar points, and gets at once the answer the search gives such a thin hull: the
+/// least-area rectangle of its projection on that plane, times its thickness.
 pub fn tight(points: &[Vec3]) -> Result<Obb, BoundError> {
-    scan(points)?;
-    let hull = quickhull(points)?;
-    tight_of(points, &hull, ObbCriterion::Volume)
+    tight_by(points, ObbCriterion::Volume)
 }
 
 /// A tight OBB by surface area: as [`tight`], minimizing area (RTR4 §22.3.4, §22.4).
 pub fn tight_area(points: &[Vec3]) -> Result<Obb, BoundError> {
-    scan(points)?;
+    tight_by(points, ObbCriterion::Area)
+}
+
+/// [`tight`] and [`tight_area`]: a set flat up to rounding gets its box without a hull (see
+/// [`flat_axes`]); any other, [`tight_of`] on its [`quickhull`].
+fn tight_by(points: &[Vec3], crit: ObbCriterion) -> Result<Obb, BoundError> {
+    let sc = scan(points)?;
+    if let Some(axes) = flat_axes(points, &sc, crit) {
+        return fit_or_aabb(points, &sc, axes, crit);
+    }
     let hull = quickhull(points)?;
-    tight_of(points, &hull, ObbCriterion::Area)
+    tight_of(points, &hull, crit)
+}
+
+/// The box with `axes` fitted exactly to `points`, or their AABB if it scores better.
+fn fit_or_aabb(
+    points: &[Vec3],
+    sc: &Scan,
+    axes: [DVec3; 3],
+    crit: ObbCriterion,
+) -> Result<Obb, BoundError> {
+    let f = finalize_with(points, sc, axes, true)?;
+    let aabb_len = d3(sc.hi) - d3(sc.lo);
+    if less(score_of(aabb_len, crit), score_of(f.len, crit)) {
+        Ok(finalize_with(points, sc, [DVec3::X, DVec3::Y, DVec3::Z], true)?.obb)
+    } else {
+        Ok(f.obb)
+    }
+}
+
+/// The axes for a set flat up to rounding, found before any hull: no thicker along its least
+/// principal axis than `64·ε·s` (`s` its largest coordinate magnitude, `ε` the twin's
+/// epsilon), the threshold [`thin_axes`] applies to a hull, with at least three points not on
+/// one line in that plane. The axes are that normal and the least rectangle of all points
+/// projected on the plane (rotating calipers on their 2-D hull); `None` otherwise.
+///
+/// Nearly coplanar points are the exact hull's worst case (every orientation test near zero
+/// goes to the exact expansions: a rotated alligator, 3208 points, took 8.7 ms), and such a
+/// slab's thickness is rounding noise that the search would trade in-plane area for, so it
+/// gets the flat answer at once, as [`thin_axes`] gives it after the hull.
+fn flat_axes(points: &[Vec3], sc: &Scan, crit: ObbCriterion) -> Option<[DVec3; 3]> {
+    if points.len() < 3 {
+        return None;
+    }
+    let m = d3(sc.lo.abs().max(sc.hi.abs())).max_element();
+    let e = sym_eigen(covariance(points.iter().map(|&p| d3(p)), pow2_scale(m)));
+    let n = e[2];
+    let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+    for &p in points {
+        let s = d3(p).dot(n);
+        lo = lo.min(s);
+        hi = hi.max(s);
+    }
+    if !(hi - lo <= 64.0 * (Real::EPSILON as f64) * m) {
+        return None;
+    }
+    let all: Vec<DVec3> = points.iter().map(|&p| d3(p)).collect();
+    let ax = [n, e[0], e[1]];
+    let mut sc2 = Scratch::default();
+    project_hull(&all, ax[1], ax[2], ax[0], &mut sc2);
+    if sc2.hull.len() < 3 {
+        return None;
+    }
+    Some(rotate_about(Shape::Points(&all), &ax, 0, crit, &mut sc2).1)
 }
 
 /// The tight-box search on a hull the caller already has (RTR4 §22.3.4).
