@@ -18,13 +18,13 @@ mod obj_points;
 mod ref_bound;
 mod support;
 
-use ref_bound::{apply, lcg, obb_axis_within as within, rot};
+use ref_bound::{apply, lcg, obb_axis_within as within, rot, star_2d};
 
 macro_rules! twin {
     ($m:ident, $T:ident) => {
         mod $m {
             use super::obj_points;
-            use super::{apply, lcg, rot, within};
+            use super::{apply, lcg, rot, star_2d, within};
             use isect::$T::bound::hull::{quickhull, Hull};
             use isect::$T::bound::obb::{self, ObbCriterion, ObbMethod};
             use isect::$T::geom::Obb;
@@ -453,15 +453,7 @@ macro_rules! twin {
                 let mut s = 0xf1a7_u64;
                 for set in 0..3 {
                     let arms = 5 + set;
-                    let q: Vec<[f64; 2]> = (0..300)
-                        .map(|i| {
-                            let t = lcg(&mut s) * std::f64::consts::TAU;
-                            let spike = (t * arms as f64 / 2.0).cos().abs().powi(8);
-                            let r = if i % 2 == 0 { 1.0 } else { lcg(&mut s) };
-                            let r = r * (0.3 + 2.0 * spike);
-                            [r * t.cos() * 1.7 + 3.0, r * t.sin() - 1.0]
-                        })
-                        .collect();
+                    let q = star_2d(&mut s, arms, 300, 1.0, [3.0, -1.0]);
                     for k in 0..4 {
                         let r = rot([
                             lcg(&mut s) - 0.5,

@@ -16,7 +16,7 @@ mod obj_points;
 mod ref_bound;
 mod support;
 
-use ref_bound::{apply, lcg, obb_axis_within as within, rot};
+use ref_bound::{apply, lcg, obb_axis_within as within, rot, star_2d};
 
 /// A random rotation from the sequence.
 fn random_rot(s: &mut u64) -> [[f64; 3]; 3] {
@@ -31,7 +31,7 @@ fn random_rot(s: &mut u64) -> [[f64; 3]; 3] {
 macro_rules! twin {
     ($m:ident, $T:ident) => {
         mod $m {
-            use super::{apply, lcg, obj_points, random_rot, rot, within};
+            use super::{apply, lcg, obj_points, random_rot, rot, star_2d, within};
             use isect::$T::bound::obb;
             use isect::$T::geom::Obb;
             use isect::$T::{Real, Vec3};
@@ -443,15 +443,7 @@ macro_rules! twin {
                 let mut s = 0xf1a7u64;
                 for set in 0..4 {
                     let arms = 5 + set;
-                    let q: Vec<[f64; 2]> = (0..240)
-                        .map(|i| {
-                            let t = lcg(&mut s) * std::f64::consts::TAU;
-                            let spike = (t * arms as f64 / 2.0).cos().abs().powi(8);
-                            let r = if i % 2 == 0 { 1.0 } else { lcg(&mut s) };
-                            let r = r * (0.3 + 2.0 * spike) * (1.0 + 0.2 * set as f64);
-                            [r * t.cos() * 1.7, r * t.sin()]
-                        })
-                        .collect();
+                    let q = star_2d(&mut s, arms, 240, 1.0 + 0.2 * set as f64, [0.0, 0.0]);
                     let mut least = f64::INFINITY;
                     for i in 0..q.len() {
                         for j in 0..i {

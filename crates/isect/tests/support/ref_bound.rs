@@ -375,6 +375,22 @@ pub fn obb_axis_within(p: [f64; 3], c: [f64; 3], a: [f64; 3], h: f64) -> bool {
     abs(&v) <= q(h)
 }
 
+/// `n` points of an uneven star in the plane (for flat-set tests): `arms` spikes, every other
+/// point on the outline and the rest inside, stretched 1.7× along x, scaled by `scale` and
+/// moved by `offset`; drawn from [`lcg`].
+#[allow(dead_code)]
+pub fn star_2d(s: &mut u64, arms: usize, n: usize, scale: f64, offset: [f64; 2]) -> Vec<[f64; 2]> {
+    (0..n)
+        .map(|i| {
+            let t = lcg(s) * std::f64::consts::TAU;
+            let spike = (t * arms as f64 / 2.0).cos().abs().powi(8);
+            let r = if i % 2 == 0 { 1.0 } else { lcg(s) };
+            let r = r * (0.3 + 2.0 * spike) * scale;
+            [r * t.cos() * 1.7 + offset[0], r * t.sin() + offset[1]]
+        })
+        .collect()
+}
+
 /// A deterministic pseudo-random sequence in [0, 1).
 pub fn lcg(seed: &mut u64) -> f64 {
     *seed = seed
