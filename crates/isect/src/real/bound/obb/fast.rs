@@ -206,28 +206,6 @@ fn pca_frame(c: &Centred) -> ([DVec3; 3], [f64; 3]) {
         }
     }
     let mut e = sym_eigen(cov);
-    // Each axis's sign by the third central moment along it (a property of the shape, not of
-    // its placement), so the frame does not flip with the rounding:
-    // Σ(s − μ)³ = Σs³ − 3μΣs² + 3μ²Σs − kμ³ for s = p·e.
-    for a in e.iter_mut() {
-        let v = [a.x, a.y, a.z];
-        let mut s3 = 0.0;
-        for (t, &(i, j, l)) in M3.iter().enumerate() {
-            s3 += MULT3[t] * v[i] * v[j] * v[l] * m[10 + t];
-        }
-        let mut s2 = 0.0;
-        for i in 0..3 {
-            for j in 0..3 {
-                s2 += v[i] * v[j] * m2(i, j);
-            }
-        }
-        let s1 = a.dot(mean) * k;
-        let u = a.dot(mean);
-        let t = s3 - 3.0 * u * s2 + 3.0 * u * u * s1 - k * u * u * u;
-        if t < 0.0 {
-            *a = -*a;
-        }
-    }
     // The sample's variance (times its size) along each axis.
     let var = e.map(|a| {
         let v = [a.x, a.y, a.z];
@@ -239,6 +217,20 @@ fn pca_frame(c: &Centred) -> ([DVec3; 3], [f64; 3]) {
         }
         q
     });
+    for (a, &q) in e.iter_mut().zip(&var) {
+        // The axis's sign by the third central moment along it (a property of the shape, not
+        // of its placement), so the frame does not flip with the rounding: for s = p·a and
+        // u = mean·a, Σ(s − u)³ = Σs³ − 3u·Σ(s − u)² − k·u³.
+        let v = [a.x, a.y, a.z];
+        let u = a.dot(mean);
+        let mut s3 = 0.0;
+        for (t, &(i, j, l)) in M3.iter().enumerate() {
+            s3 += MULT3[t] * v[i] * v[j] * v[l] * m[10 + t];
+        }
+        if s3 - 3.0 * u * q - k * u * u * u < 0.0 {
+            *a = -*a;
+        }
+    }
     (e, var)
 }
 
@@ -582,12 +574,16 @@ fn flat_box(
         ax[2] * e[0] - ax[1] * e[1],
     ];
     // The exact pass over every point (final_box would come to it: the normal is flat).
-    let f = finalize(points, sc, axes)?;
+    or_aabb(points, sc, finalize(points, sc, axes)?, crit).map(Some)
+}
+
+/// The fitted box `f`, or the AABB when its score is lower.
+fn or_aabb(points: &[Vec3], sc: &Scan, f: Final, crit: ObbCriterion) -> Result<Obb, BoundError> {
     let aabb_len = d3(sc.hi) - d3(sc.lo);
     if less(score_of(aabb_len, crit), score_of(f.len, crit)) {
-        aabb_box(points, sc).map(Some)
+        aabb_box(points, sc)
     } else {
-        Ok(Some(f.obb))
+        Ok(f.obb)
     }
 }
 
@@ -596,6 +592,8 @@ fn flat_box(
 /// `a[2]`. The projection and the filter run in `f32` on the copy, lane by lane (the AVX2
 /// copy [`flat_hull_avx2`] computes the same values), so the hull is that of the rounded
 /// projections: it steers the box's orientation only (the box is fitted exactly afterwards).
+/// The same filter as [`project_hull`]'s, on the copy's arrays instead of `f64` points: on
+/// woody (694 points) the flat path took 16.0 µs through `project_hull`, 12.9 µs this way.
 fn flat_hull(c: &Centred, a: [[f32; 3]; 3], out: &mut Vec<[f64; 2]>) -> f32 {
     #[cfg(target_arch = "x86_64")]
     if super::super::simd_ok() {
@@ -821,11 +819,10 @@ pub fn fast(points: &[Vec3]) -> Result<Obb, BoundError> {
         seeds.extend(thin.get(i));
     }
 
-    let total = TURNS;
     let reserve = 2 * ROUNDS;
     let mut scratch = Scratch::default();
     let mut budget = Budget {
-        left: total as isize,
+        left: TURNS as isize,
     };
     seeds.truncate(TURNS / 2);
     // The world axes always (input already aligned: a flat set's normal, an AABB-like box).
@@ -891,9 +888,5 @@ pub fn fast(points: &[Vec3]) -> Result<Obb, BoundError> {
             f = g;
         }
     }
-    if less(score_of(aabb_len, crit), score_of(f.len, crit)) {
-        aabb_box(points, &sc)
-    } else {
-        Ok(f.obb)
-    }
+    or_aabb(points, &sc, f, crit)
 }

@@ -74,13 +74,10 @@ fn flat_axes(points: &[Vec3], sc: &Scan, crit: ObbCriterion) -> Option<[DVec3; 3
         return None;
     }
     let all: Vec<DVec3> = points.iter().map(|&p| d3(p)).collect();
-    let ax = [n, e[0], e[1]];
     let mut sc2 = Scratch::default();
-    project_hull(&all, ax[1], ax[2], ax[0], &mut sc2);
-    if sc2.hull.len() < 3 {
-        return None;
-    }
-    Some(rotate_about(Shape::Points(&all), &ax, 0, crit, &mut sc2).1)
+    let (_, axes) = rotate_about(Shape::Points(&all), &[n, e[0], e[1]], 0, crit, &mut sc2);
+    // The projection's hull, left in the scratch: collinear in the plane is not flat.
+    (sc2.hull.len() >= 3).then_some(axes)
 }
 
 /// The tight-box search on a hull the caller already has (RTR4 §22.3.4).
@@ -134,13 +131,7 @@ pub fn tight_of(points: &[Vec3], hull: &Hull, crit: ObbCriterion) -> Result<Obb,
     } else {
         tight_axes(&hv, hull, crit)
     };
-    let f = finalize_with(points, &sc, axes, true)?;
-    let aabb_len = d3(sc.hi) - d3(sc.lo);
-    if less(score_of(aabb_len, crit), score_of(f.len, crit)) {
-        Ok(finalize_with(points, &sc, [DVec3::X, DVec3::Y, DVec3::Z], true)?.obb)
-    } else {
-        Ok(f.obb)
-    }
+    fit_or_aabb(points, &sc, axes, crit)
 }
 
 fn tight_axes(hv: &[DVec3], hull: &Hull, crit: ObbCriterion) -> [DVec3; 3] {
