@@ -396,6 +396,64 @@ macro_rules! twin {
                 }
             }
 
+            /// Least boxes that no face of the hull is flush with (each box face holds an
+            /// edge): the regular tetrahedron's is the cube through its vertices (volume 8,
+            /// area 24 for vertices at (±1, ±1, ±1) with an even number of minus signs), the
+            /// regular octahedron's (vertices ±e_i) a cube of side 4/3 (volume 64/27, area
+            /// 32/3; the best face-flush box has volume 8/3). Under rotations, where the
+            /// AABB is no help. Without the edge-pair candidates the search stopped at twice
+            /// the tetrahedron's volume and 9/8 of the octahedron's.
+            #[test]
+            fn edge_flush_optima_of_regular_solids() {
+                let tetra = [
+                    [1.0, 1.0, 1.0],
+                    [1.0, -1.0, -1.0],
+                    [-1.0, 1.0, -1.0],
+                    [-1.0, -1.0, 1.0],
+                ];
+                let octa = [
+                    [1.0, 0.0, 0.0],
+                    [-1.0, 0.0, 0.0],
+                    [0.0, 1.0, 0.0],
+                    [0.0, -1.0, 0.0],
+                    [0.0, 0.0, 1.0],
+                    [0.0, 0.0, -1.0],
+                ];
+                let solids: [(&str, &[[f64; 3]], f64, f64); 2] = [
+                    ("tetrahedron", &tetra, 8.0, 24.0),
+                    ("octahedron", &octa, 64.0 / 27.0, 32.0 / 3.0),
+                ];
+                let mut s = 29u64;
+                for (name, a, vol, ar) in solids {
+                    for case in 0..10 {
+                        let q = [
+                            lcg(&mut s) - 0.5,
+                            lcg(&mut s) - 0.5,
+                            lcg(&mut s) - 0.5,
+                            lcg(&mut s) - 0.5,
+                        ];
+                        let r = rot(q);
+                        let p = pts(&a.iter().map(|&c| apply(&r, c)).collect::<Vec<_>>());
+                        let bv = obb::tight(&p).unwrap();
+                        let ba = obb::tight_area(&p).unwrap();
+                        check_box("tight", &bv, &p);
+                        check_box("tight_area", &ba, &p);
+                        // f32 rounding of the rotated corners moves the optimum by ~1e-7.
+                        let tol = 1e-5;
+                        assert!(
+                            (volume(&bv) - vol).abs() <= tol * vol,
+                            "{name} case {case}: tight volume {} vs {vol}",
+                            volume(&bv)
+                        );
+                        assert!(
+                            (area(&ba) - ar).abs() <= tol * ar,
+                            "{name} case {case}: tight_area area {} vs {ar}",
+                            area(&ba)
+                        );
+                    }
+                }
+            }
+
             /// Rotating the input rotates the box: the tight boxes' measures do not change
             /// (up to the f32 rounding of the rotated points and the local search).
             #[test]

@@ -87,6 +87,10 @@ fn flat_axes(points: &[Vec3], sc: &Scan, crit: ObbCriterion) -> Option<[DVec3; 3
 /// - every distinct hull-face normal as a box axis, with the best rotation about it found
 ///   exactly by rotating calipers on the projected hull (this contains every box with a face
 ///   flush with a hull face, in particular each frame Open3D's minimal OBB tries);
+/// - for a hull with at most 16 distinct edge directions (a small polytope), the boxes with
+///   two adjacent faces each flush with an edge ([`edge_pair_boxes`]): O'Rourke's other kind
+///   of least box, which face-flush candidates and local refinement miss on the regular
+///   tetrahedron and octahedron (rotated: 2× and 9/8 of the least volume before);
 /// - then local refinement of the best box found: coordinate descent of exact rotations about
 ///   the box's axes and Nelder–Mead over small rotations (in the box's own frame), alternated
 ///   until a round does not improve (at most two rounds).
@@ -116,7 +120,8 @@ fn flat_axes(points: &[Vec3], sc: &Scan, crit: ObbCriterion) -> Option<[DVec3; 3
 /// contains every frame Open3D's minimal OBB tries (one per hull triangle, with an edge of the
 /// triangle as an axis), so the result is never worse than that box beyond rounding. The
 /// refinement only improves on it, but it is a local search, so the result is not certified
-/// optimal (O'Rourke's exact algorithm is cubic). Cost: the hull, plus, per distinct face
+/// optimal (O'Rourke's exact algorithm is cubic; the edge-pair candidates cover his second
+/// case on small hulls only, by sampling and a bracketed search per pair). Cost: the hull, plus, per distinct face
 /// normal, two support ascents and the cheap bound, for most normals the subset's rectangle,
 /// and for the few whose bound beats the best box so far a silhouette walk of the whole hull
 /// and calipers; then one refinement. Flat input (hull of dimension 2) gets the
@@ -406,6 +411,10 @@ fn tight_axes(hv: &[DVec3], hull: &Hull, crit: ObbCriterion) -> [DVec3; 3] {
             }
         }
     }
+    // A small polytope: also the boxes with two adjacent faces each flush with an edge.
+    for (s, a) in edge_pair_boxes(hv, hull, crit) {
+        push_top(&mut top, s, a);
+    }
     // Scores from silhouettes are exact up to rounding; re-score on the vertices. Each of the
     // best few is refined (a refinement stops as soon as a round does not improve).
     for &(_, a) in &top {
@@ -414,6 +423,125 @@ fn tight_axes(hv: &[DVec3], hull: &Hull, crit: ObbCriterion) -> [DVec3; 3] {
     let r = refine(shape, best.1, crit, &mut sc, 2, 80);
     consider(score_axes(hv, &r.1, crit), r.1, &mut best);
     best.1
+}
+
+/// Hulls with at most this many distinct edge directions get [`edge_pair_boxes`].
+const EDGE_PAIR_DIRS: usize = 16;
+/// Golden-section steps per edge pair (the bracket shrinks to about 1e-6 rad; the final
+/// refinement polishes the best box).
+const GOLDEN_STEPS: usize = 20;
+/// Orientations sampled per edge pair, before the bracketed search.
+const EDGE_PAIR_SAMPLES: usize = 16;
+
+/// The best boxes, for a hull with few distinct edge directions, among those with one axis
+/// normal to an edge direction `e1` and a second axis normal to an edge direction `e2`
+/// (O'Rourke's characterisation of the least box: two adjacent faces each flush with an edge
+/// of the hull, which face-flush boxes do not cover; the regular octahedron's least box is
+/// of that kind, 64/27 against 8/3 for the best face-flush one, and a local refinement
+/// from the face-flush box does not leave that local optimum).
+///
+/// For each unordered pair `(e1, e2)` (`e1 = e2` included: the boxes with an axis along
+/// `e1`), the first axis `u` turns through half a circle normal to `e1`, the second is
+/// `u × e2` normalized, the third completes the frame: [`EDGE_PAIR_SAMPLES`] samples, then
+/// a golden-section search between the best sample's neighbours. Returns the three best
+/// (scored on the hull's vertices); none when the hull has more than [`EDGE_PAIR_DIRS`]
+/// distinct edge directions (a large hull's face-flush boxes are dense enough that the
+/// refinement starts near any such optimum) or fewer than two vertices.
+fn edge_pair_boxes(hv: &[DVec3], hull: &Hull, crit: ObbCriterion) -> Vec<(Score, [DVec3; 3])> {
+    let mut dirs: Vec<((i64, i64, i64), DVec3)> = Vec::new();
+    for f in &hull.faces {
+        for k in 0..3 {
+            let (a, b) = (f[k] as usize, f[(k + 1) % 3] as usize);
+            let (Some(&pa), Some(&pb)) = (hv.get(a), hv.get(b)) else {
+                continue;
+            };
+            if a > b {
+                continue;
+            }
+            let d = normalize_or_zero(pb - pa);
+            if d == DVec3::ZERO {
+                continue;
+            }
+            let flip = d.x < 0.0 || (d.x == 0.0 && (d.y < 0.0 || (d.y == 0.0 && d.z < 0.0)));
+            let d = if flip { -d } else { d };
+            let key = (
+                (d.x * 1e9).round() as i64,
+                (d.y * 1e9).round() as i64,
+                (d.z * 1e9).round() as i64,
+            );
+            if !dirs.iter().any(|e| e.0 == key) {
+                if dirs.len() == EDGE_PAIR_DIRS {
+                    return Vec::new();
+                }
+                dirs.push((key, d));
+            }
+        }
+    }
+    let mut out: Vec<(Score, [DVec3; 3])> = Vec::new();
+    // The frame at angle `t` of the family for `e2`, the first axis `p cos t + q sin t`.
+    let frame_at = |e2: DVec3, p: DVec3, q: DVec3, t: f64| -> Option<[DVec3; 3]> {
+        let u = p * t.cos() + q * t.sin();
+        let v = normalize_or_zero(u.cross(e2));
+        if v == DVec3::ZERO {
+            return None;
+        }
+        Some([u, v, u.cross(v)])
+    };
+    let step = std::f64::consts::PI / EDGE_PAIR_SAMPLES as f64;
+    for i in 0..dirs.len() {
+        for j in i..dirs.len() {
+            let (e1, e2) = (dirs[i].1, dirs[j].1);
+            let p = any_perp(e1);
+            let q = e1.cross(p);
+            let eval = |t: f64| frame_at(e2, p, q, t).map(|a| (score_axes(hv, &a, crit), a));
+            let mut best: Option<(Score, f64)> = None;
+            for k in 0..EDGE_PAIR_SAMPLES {
+                let t = k as f64 * step;
+                if let Some((s, _)) = eval(t) {
+                    if best.is_none_or(|b| less(s, b.0)) {
+                        best = Some((s, t));
+                    }
+                }
+            }
+            let Some((_, t0)) = best else {
+                continue;
+            };
+            // Golden-section search on [t0 - step, t0 + step] (the score is continuous in t;
+            // a frame that degenerates scores as infinite).
+            let g = (5f64.sqrt() - 1.0) / 2.0;
+            let score_t = |t: f64| {
+                eval(t)
+                    .map(|e| e.0)
+                    .unwrap_or((f64::INFINITY, f64::INFINITY))
+            };
+            let (mut a, mut b) = (t0 - step, t0 + step);
+            let (mut c, mut d) = (b - g * (b - a), a + g * (b - a));
+            let (mut sc_, mut sd) = (score_t(c), score_t(d));
+            for _ in 0..GOLDEN_STEPS {
+                if less(sc_, sd) {
+                    b = d;
+                    d = c;
+                    sd = sc_;
+                    c = b - g * (b - a);
+                    sc_ = score_t(c);
+                } else {
+                    a = c;
+                    c = d;
+                    sc_ = sd;
+                    d = a + g * (b - a);
+                    sd = score_t(d);
+                }
+            }
+            for t in [t0, c, d] {
+                if let Some((s, ax)) = eval(t) {
+                    out.push((s, ax));
+                }
+            }
+        }
+    }
+    out.sort_unstable_by(|a, b| by_score(a.0, b.0));
+    out.truncate(3);
+    out
 }
 
 /// Total order on scores (`less` for non-NaN scores).
