@@ -438,8 +438,13 @@ macro_rules! twin {
                         let ba = obb::tight_area(&p).unwrap();
                         check_box("tight", &bv, &p);
                         check_box("tight_area", &ba, &p);
-                        // f32 rounding of the rotated corners moves the optimum by ~1e-7.
-                        let tol = 1e-5;
+                        // f32 rounding of the rotated corners moves the optimum by ~1e-7;
+                        // in f64 the search itself must get within 1e-7.
+                        let tol = if (Real::EPSILON as f64) < 1e-10 {
+                            1e-7
+                        } else {
+                            1e-5
+                        };
                         assert!(
                             (volume(&bv) - vol).abs() <= tol * vol,
                             "{name} case {case}: tight volume {} vs {vol}",
@@ -449,6 +454,64 @@ macro_rules! twin {
                             (area(&ba) - ar).abs() <= tol * ar,
                             "{name} case {case}: tight_area area {} vs {ar}",
                             area(&ba)
+                        );
+                    }
+                }
+            }
+
+            /// On small random sets (4 to 15 points) the tight boxes are no worse than any
+            /// other method's box by their own criterion (the octahedron's face-flush box lost
+            /// to the fast one before the edge-pair candidates).
+            #[test]
+            fn tight_beats_every_method_on_small_sets() {
+                // The search is local past its exact candidates: on one of these sets the
+                // least-area search's box has a 5.6e-6 smaller volume than the least-volume
+                // search's.
+                const TOLX: f64 = 1e-5;
+
+                let mut s = 41u64;
+                for case in 0..60 {
+                    let n = 4 + (lcg(&mut s) * 12.0) as usize;
+                    let sc = [
+                        0.2 + 2.0 * lcg(&mut s),
+                        0.2 + 2.0 * lcg(&mut s),
+                        0.2 + 2.0 * lcg(&mut s),
+                    ];
+                    let q = [
+                        lcg(&mut s) - 0.5,
+                        lcg(&mut s) - 0.5,
+                        lcg(&mut s) - 0.5,
+                        lcg(&mut s) - 0.5,
+                    ];
+                    let r = rot(q);
+                    let a: Vec<[f64; 3]> = (0..n)
+                        .map(|_| {
+                            apply(
+                                &r,
+                                [
+                                    (lcg(&mut s) - 0.5) * sc[0],
+                                    (lcg(&mut s) - 0.5) * sc[1],
+                                    (lcg(&mut s) - 0.5) * sc[2],
+                                ],
+                            )
+                        })
+                        .collect();
+                    let p = pts(&a);
+                    let boxes = all_boxes(&p);
+                    let (tv, ta) = (
+                        volume(&obb::tight(&p).unwrap()),
+                        area(&obb::tight_area(&p).unwrap()),
+                    );
+                    for (name, b) in &boxes {
+                        assert!(
+                            tv <= volume(b) * (1.0 + TOLX),
+                            "case {case} (n = {n}): tight volume {tv} > {name}'s {}",
+                            volume(b)
+                        );
+                        assert!(
+                            ta <= area(b) * (1.0 + TOLX),
+                            "case {case} (n = {n}): tight_area area {ta} > {name}'s {}",
+                            area(b)
                         );
                     }
                 }

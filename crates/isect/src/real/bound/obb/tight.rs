@@ -87,7 +87,7 @@ fn flat_axes(points: &[Vec3], sc: &Scan, crit: ObbCriterion) -> Option<[DVec3; 3
 /// - every distinct hull-face normal as a box axis, with the best rotation about it found
 ///   exactly by rotating calipers on the projected hull (this contains every box with a face
 ///   flush with a hull face, in particular each frame Open3D's minimal OBB tries);
-/// - for a hull with at most 16 distinct edge directions (a small polytope), the boxes with
+/// - for a hull with at most 32 distinct edge directions (a small polytope), the boxes with
 ///   two adjacent faces each flush with an edge ([`edge_pair_boxes`]): O'Rourke's other kind
 ///   of least box, which face-flush candidates and local refinement miss on the regular
 ///   tetrahedron and octahedron (rotated: 2× and 9/8 of the least volume before);
@@ -426,10 +426,13 @@ fn tight_axes(hv: &[DVec3], hull: &Hull, crit: ObbCriterion) -> [DVec3; 3] {
 }
 
 /// Hulls with at most this many distinct edge directions get [`edge_pair_boxes`].
-const EDGE_PAIR_DIRS: usize = 16;
-/// Golden-section steps per edge pair (the bracket shrinks to about 1e-6 rad; the final
-/// refinement polishes the best box).
-const GOLDEN_STEPS: usize = 20;
+const EDGE_PAIR_DIRS: usize = 32;
+/// Golden-section steps per bracketed pair: the bracket of 2π/16 shrinks to about 2e-10 rad
+/// (at an optimum where the support vertices switch, the score's error is linear in the
+/// angle, so the refinement after it cannot be relied on to polish a coarse bracket).
+const GOLDEN_STEPS: usize = 44;
+/// Pairs, best sample first, that get the bracketed search.
+const EDGE_PAIR_BRACKETS: usize = 8;
 /// Orientations sampled per edge pair, before the bracketed search.
 const EDGE_PAIR_SAMPLES: usize = 16;
 
@@ -442,8 +445,9 @@ const EDGE_PAIR_SAMPLES: usize = 16;
 ///
 /// For each unordered pair `(e1, e2)` (`e1 = e2` included: the boxes with an axis along
 /// `e1`), the first axis `u` turns through half a circle normal to `e1`, the second is
-/// `u × e2` normalized, the third completes the frame: [`EDGE_PAIR_SAMPLES`] samples, then
-/// a golden-section search between the best sample's neighbours. Returns the three best
+/// `u × e2` normalized, the third completes the frame: [`EDGE_PAIR_SAMPLES`] samples; for
+/// the [`EDGE_PAIR_BRACKETS`] pairs with the best samples, a golden-section search between
+/// the best sample's neighbours. Returns the three best
 /// (scored on the hull's vertices); none when the hull has more than [`EDGE_PAIR_DIRS`]
 /// distinct edge directions (a large hull's face-flush boxes are dense enough that the
 /// refinement starts near any such optimum) or fewer than two vertices.
@@ -488,54 +492,66 @@ fn edge_pair_boxes(hv: &[DVec3], hull: &Hull, crit: ObbCriterion) -> Vec<(Score,
         Some([u, v, u.cross(v)])
     };
     let step = std::f64::consts::PI / EDGE_PAIR_SAMPLES as f64;
+    // The family of the pair (i, j): its first axis's circle (p, q) and its second edge.
+    let family = |i: usize, j: usize| {
+        let (e1, e2) = (dirs[i].1, dirs[j].1);
+        let p = any_perp(e1);
+        (p, e1.cross(p), e2)
+    };
+    let eval = |(p, q, e2): (DVec3, DVec3, DVec3), t: f64| {
+        frame_at(e2, p, q, t).map(|a| (score_axes(hv, &a, crit), a))
+    };
+    // Every pair sampled; the best sample of each, best first.
+    let mut sampled: Vec<(Score, usize, usize, f64)> = Vec::new();
     for i in 0..dirs.len() {
         for j in i..dirs.len() {
-            let (e1, e2) = (dirs[i].1, dirs[j].1);
-            let p = any_perp(e1);
-            let q = e1.cross(p);
-            let eval = |t: f64| frame_at(e2, p, q, t).map(|a| (score_axes(hv, &a, crit), a));
+            let fam = family(i, j);
             let mut best: Option<(Score, f64)> = None;
             for k in 0..EDGE_PAIR_SAMPLES {
                 let t = k as f64 * step;
-                if let Some((s, _)) = eval(t) {
+                if let Some((s, _)) = eval(fam, t) {
                     if best.is_none_or(|b| less(s, b.0)) {
                         best = Some((s, t));
                     }
                 }
             }
-            let Some((_, t0)) = best else {
-                continue;
-            };
-            // Golden-section search on [t0 - step, t0 + step] (the score is continuous in t;
-            // a frame that degenerates scores as infinite).
-            let g = (5f64.sqrt() - 1.0) / 2.0;
-            let score_t = |t: f64| {
-                eval(t)
-                    .map(|e| e.0)
-                    .unwrap_or((f64::INFINITY, f64::INFINITY))
-            };
-            let (mut a, mut b) = (t0 - step, t0 + step);
-            let (mut c, mut d) = (b - g * (b - a), a + g * (b - a));
-            let (mut sc_, mut sd) = (score_t(c), score_t(d));
-            for _ in 0..GOLDEN_STEPS {
-                if less(sc_, sd) {
-                    b = d;
-                    d = c;
-                    sd = sc_;
-                    c = b - g * (b - a);
-                    sc_ = score_t(c);
-                } else {
-                    a = c;
-                    c = d;
-                    sc_ = sd;
-                    d = a + g * (b - a);
-                    sd = score_t(d);
-                }
+            if let Some((s, t)) = best {
+                sampled.push((s, i, j, t));
             }
-            for t in [t0, c, d] {
-                if let Some((s, ax)) = eval(t) {
-                    out.push((s, ax));
-                }
+        }
+    }
+    sampled.sort_unstable_by(|a, b| by_score(a.0, b.0));
+    // The best few pairs bracketed: a golden-section search on [t0 - step, t0 + step] (the
+    // score is continuous in t; a frame that degenerates scores as infinite).
+    for &(_, i, j, t0) in sampled.iter().take(EDGE_PAIR_BRACKETS) {
+        let fam = family(i, j);
+        let g = (5f64.sqrt() - 1.0) / 2.0;
+        let score_t = |t: f64| {
+            eval(fam, t)
+                .map(|e| e.0)
+                .unwrap_or((f64::INFINITY, f64::INFINITY))
+        };
+        let (mut a, mut b) = (t0 - step, t0 + step);
+        let (mut c, mut d) = (b - g * (b - a), a + g * (b - a));
+        let (mut sc_, mut sd) = (score_t(c), score_t(d));
+        for _ in 0..GOLDEN_STEPS {
+            if less(sc_, sd) {
+                b = d;
+                d = c;
+                sd = sc_;
+                c = b - g * (b - a);
+                sc_ = score_t(c);
+            } else {
+                a = c;
+                c = d;
+                sc_ = sd;
+                d = a + g * (b - a);
+                sd = score_t(d);
+            }
+        }
+        for t in [t0, c, d] {
+            if let Some((s, ax)) = eval(fam, t) {
+                out.push((s, ax));
             }
         }
     }
