@@ -86,11 +86,12 @@ fn flat_axes(points: &[Vec3], sc: &Scan, crit: ObbCriterion) -> Option<[DVec3; 3
 /// - seeds: the AABB, DiTO-26's frames, PCA of the hull vertices and of the hull surface;
 /// - every distinct hull-face normal as a box axis, with the best rotation about it found
 ///   exactly by rotating calipers on the projected hull (this contains every box with a face
-///   flush with a hull face, in particular each frame Open3D's minimal OBB tries);
+///   flush with a hull face);
 /// - for a hull with at most 32 distinct edge directions (a small polytope), the boxes with
-///   two adjacent faces each flush with an edge ([`edge_pair_boxes`]): O'Rourke's other kind
-///   of least box, which face-flush candidates and local refinement miss on the regular
-///   tetrahedron and octahedron (rotated: 2× and 9/8 of the least volume before);
+///   two adjacent faces each flush with an edge (sampled per pair of edge directions, then
+///   bracketed): O'Rourke's other kind of least box, which face-flush candidates and local
+///   refinement miss on the regular tetrahedron and octahedron (rotated: 2× and 9/8 of the
+///   least volume before);
 /// - then local refinement of the best box found: coordinate descent of exact rotations about
 ///   the box's axes and Nelder–Mead over small rotations (in the box's own frame), alternated
 ///   until a round does not improve (at most two rounds).
@@ -116,15 +117,18 @@ fn flat_axes(points: &[Vec3], sc: &Scan, crit: ObbCriterion) -> Option<[DVec3; 3
 /// flat input rotated) is treated as flat input: the least-area rectangle in the plane of
 /// its largest face, times its thickness.
 ///
-/// The optimum over face-flush boxes is exact for the given hull (up to `f64` rounding); it
-/// contains every frame Open3D's minimal OBB tries (one per hull triangle, with an edge of the
-/// triangle as an axis), so the result is never worse than that box beyond rounding. The
-/// refinement only improves on it, but it is a local search, so the result is not certified
-/// optimal (O'Rourke's exact algorithm is cubic; the edge-pair candidates cover his second
-/// case on small hulls only, by sampling and a bracketed search per pair). Cost: the hull, plus, per distinct face
-/// normal, two support ascents and the cheap bound, for most normals the subset's rectangle,
-/// and for the few whose bound beats the best box so far a silhouette walk of the whole hull
-/// and calipers; then one refinement. Flat input (hull of dimension 2) gets the
+/// The optimum over face-flush boxes is exact for the given hull (up to `f64` rounding), so
+/// the result is never worse than any box with a face flush with a hull face beyond
+/// rounding. The refinement only improves on it, but it is a local search, so the result is
+/// not certified optimal (O'Rourke's exact algorithm is cubic; the edge-pair candidates
+/// cover his second case on small hulls only, by sampling and a bracketed search per pair).
+/// Measured against Open3D's minimal box (0.20) on the shared meshes, small solids and
+/// random sets of up to 17 points: volume at most 1.00002× it.
+///
+/// Cost: the hull, plus, per distinct face normal, two support ascents and the cheap bound,
+/// for most normals the subset's rectangle, and for the few whose bound beats the best box
+/// so far a silhouette walk of the whole hull and calipers; then one refinement (and on a
+/// small hull the edge pairs: 92 µs in all on 8 random points, against 19 µs without). Flat input (hull of dimension 2) gets the
 /// least-area rectangle of the polygon (rotating calipers) and a zero-thickness box; collinear
 /// input a box along its segment. `hull` should be the hull of `points`; it only steers the
 /// search: the box is fitted to every one of `points` and containment is exact.
