@@ -415,9 +415,14 @@ fn tight_axes(hv: &[DVec3], hull: &Hull, crit: ObbCriterion) -> [DVec3; 3] {
             }
         }
     }
-    // A small polytope: also the boxes with two adjacent faces each flush with an edge.
-    for (s, a) in edge_pair_boxes(hv, hull, crit) {
-        push_top(&mut top, s, a);
+    // A small polytope: also the boxes with two adjacent faces each flush with an edge,
+    // unless the best box already meets the hull's own measure (a box's corners: no box
+    // around the hull has less volume, or less area, than the hull).
+    let floor = hull_floor(hv, hull, crit);
+    if top.first().is_none_or(|t| t.0 .0 > floor * (1.0 + 1e-9)) {
+        for (s, a) in edge_pair_boxes(hv, hull, crit) {
+            push_top(&mut top, s, a);
+        }
     }
     // Scores from silhouettes are exact up to rounding; re-score on the vertices. Each of the
     // best few is refined (a refinement stops as soon as a round does not improve).
@@ -427,6 +432,36 @@ fn tight_axes(hv: &[DVec3], hull: &Hull, crit: ObbCriterion) -> [DVec3; 3] {
     let r = refine(shape, best.1, crit, &mut sc, 2, 80);
     consider(score_axes(hv, &r.1, crit), r.1, &mut best);
     best.1
+}
+
+/// A lower bound on the first score component of any box around the hull: its volume
+/// ([`ObbCriterion::Volume`]) or half its surface area ([`ObbCriterion::Area`]: a convex body
+/// inside a box has no more area than the box), from its triangles, shrunk by `1e-12` for
+/// rounding; `0` when not finite.
+fn hull_floor(hv: &[DVec3], hull: &Hull, crit: ObbCriterion) -> f64 {
+    let (mut v, mut a) = (0.0f64, 0.0f64);
+    let o = hv.first().copied().unwrap_or(DVec3::ZERO);
+    for f in &hull.faces {
+        let (Some(&p), Some(&q), Some(&r)) = (
+            hv.get(f[0] as usize),
+            hv.get(f[1] as usize),
+            hv.get(f[2] as usize),
+        ) else {
+            continue;
+        };
+        let c = (q - p).cross(r - p);
+        v += (p - o).dot(c) / 6.0;
+        a += c.length() / 2.0;
+    }
+    let m = match crit {
+        ObbCriterion::Volume => v,
+        ObbCriterion::Area => a / 2.0,
+    };
+    if m.is_finite() {
+        (m * (1.0 - 1e-12)).max(0.0)
+    } else {
+        0.0
+    }
 }
 
 /// Hulls with at most this many distinct edge directions get [`edge_pair_boxes`].
