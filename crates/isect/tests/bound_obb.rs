@@ -18,13 +18,13 @@ mod obj_points;
 mod ref_bound;
 mod support;
 
-use ref_bound::{apply, lcg, obb_axis_within as within, rot, star_2d};
+use ref_bound::{apply, lcg, obb_axis_within as within, random_rot, rot, star_2d};
 
 macro_rules! twin {
     ($m:ident, $T:ident) => {
         mod $m {
             use super::obj_points;
-            use super::{apply, lcg, rot, star_2d, within};
+            use super::{apply, lcg, random_rot, rot, star_2d, within};
             use isect::$T::bound::hull::{quickhull, Hull};
             use isect::$T::bound::obb::{self, ObbCriterion, ObbMethod};
             use isect::$T::geom::Obb;
@@ -338,13 +338,7 @@ macro_rules! twin {
             fn known_optimum_rotated_box() {
                 let mut s = 11u64;
                 for case in 0..12 {
-                    let q = [
-                        lcg(&mut s) - 0.5,
-                        lcg(&mut s) - 0.5,
-                        lcg(&mut s) - 0.5,
-                        lcg(&mut s) - 0.5,
-                    ];
-                    let r = rot(q);
+                    let r = random_rot(&mut s);
                     let e = [
                         0.5 + 3.0 * lcg(&mut s),
                         0.5 + 2.0 * lcg(&mut s),
@@ -426,13 +420,7 @@ macro_rules! twin {
                 let mut s = 29u64;
                 for (name, a, vol, ar) in solids {
                     for case in 0..10 {
-                        let q = [
-                            lcg(&mut s) - 0.5,
-                            lcg(&mut s) - 0.5,
-                            lcg(&mut s) - 0.5,
-                            lcg(&mut s) - 0.5,
-                        ];
-                        let r = rot(q);
+                        let r = random_rot(&mut s);
                         let p = pts(&a.iter().map(|&c| apply(&r, c)).collect::<Vec<_>>());
                         let bv = obb::tight(&p).unwrap();
                         let ba = obb::tight_area(&p).unwrap();
@@ -477,13 +465,7 @@ macro_rules! twin {
                         0.2 + 2.0 * lcg(&mut s),
                         0.2 + 2.0 * lcg(&mut s),
                     ];
-                    let q = [
-                        lcg(&mut s) - 0.5,
-                        lcg(&mut s) - 0.5,
-                        lcg(&mut s) - 0.5,
-                        lcg(&mut s) - 0.5,
-                    ];
-                    let r = rot(q);
+                    let r = random_rot(&mut s);
                     let a: Vec<[f64; 3]> = (0..n)
                         .map(|_| {
                             apply(
@@ -537,13 +519,7 @@ macro_rules! twin {
                 let a0 = area(&obb::tight_of(&p0, &h0, ObbCriterion::Area).unwrap());
                 let pc0 = volume(&obb::pca(&p0).unwrap());
                 for i in 0..6 {
-                    let q = [
-                        lcg(&mut s) - 0.5,
-                        lcg(&mut s) - 0.5,
-                        lcg(&mut s) - 0.5,
-                        lcg(&mut s) - 0.5,
-                    ];
-                    let r = rot(q);
+                    let r = random_rot(&mut s);
                     let p: Vec<Vec3> = base.iter().map(|&x| v(apply(&r, x))).collect();
                     let h = hull_of(&p);
                     let v1 = volume(&obb::tight_of(&p, &h, ObbCriterion::Volume).unwrap());

@@ -16,17 +16,7 @@ mod obj_points;
 mod ref_bound;
 mod support;
 
-use ref_bound::{apply, lcg, obb_axis_within as within, rot, star_2d};
-
-/// A random rotation from the sequence.
-fn random_rot(s: &mut u64) -> [[f64; 3]; 3] {
-    loop {
-        let q = [lcg(s) - 0.5, lcg(s) - 0.5, lcg(s) - 0.5, lcg(s) - 0.5];
-        if q.iter().map(|x| x * x).sum::<f64>() > 1e-3 {
-            return rot(q);
-        }
-    }
-}
+use ref_bound::{apply, lcg, obb_axis_within as within, random_rot, rot, star_2d};
 
 macro_rules! twin {
     ($m:ident, $T:ident) => {

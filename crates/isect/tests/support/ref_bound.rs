@@ -422,6 +422,17 @@ pub fn rot(q: [f64; 4]) -> [[f64; 3]; 3] {
     ]
 }
 
+/// A random rotation from the sequence: the quaternion of four draws centred on zero
+/// (drawn again in the rare case that it is nearly zero).
+pub fn random_rot(s: &mut u64) -> [[f64; 3]; 3] {
+    loop {
+        let q = [lcg(s) - 0.5, lcg(s) - 0.5, lcg(s) - 0.5, lcg(s) - 0.5];
+        if q.iter().map(|x| x * x).sum::<f64>() > 1e-3 {
+            return rot(q);
+        }
+    }
+}
+
 /// `r · p`.
 pub fn apply(r: &[[f64; 3]; 3], p: [f64; 3]) -> [f64; 3] {
     let g = |i: usize| r[i][0] * p[0] + r[i][1] * p[1] + r[i][2] * p[2];

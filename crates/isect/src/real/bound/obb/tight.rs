@@ -1,5 +1,6 @@
 //! Tight boxes: a seeded search on the convex hull (RTR4 §22.3.4).
 
+use super::super::measure::Measure;
 use super::*;
 
 /// A tight OBB: the least-volume box found by a seeded search on the convex hull (RTR4
@@ -272,7 +273,7 @@ fn tight_axes(hv: &[DVec3], hull: &Hull, crit: ObbCriterion) -> [DVec3; 3] {
         let n = normalize_or_zero((b - a).cross(c - a));
         if n != DVec3::ZERO {
             // Canonical sign, so that a normal and its opposite dedupe.
-            let flip = n.x < 0.0 || (n.x == 0.0 && (n.y < 0.0 || (n.y == 0.0 && n.z < 0.0)));
+            let flip = negative_first(n);
             // The face's vertex is extreme along its outward normal: tag which end it is on
             // (high bit set: the low end along the canonical normal).
             let (n, tag) = if flip { (-n, f[0] | FLIP) } else { (n, f[0]) };
@@ -282,15 +283,8 @@ fn tight_axes(hv: &[DVec3], hull: &Hull, crit: ObbCriterion) -> [DVec3; 3] {
         }
     }
     // Dedupe on the normals rounded to 1e-9 (keys computed once, not per comparison).
-    let key = |n: DVec3| {
-        (
-            (n.x * 1e9).round() as i64,
-            (n.y * 1e9).round() as i64,
-            (n.z * 1e9).round() as i64,
-        )
-    };
     let mut keyed: Vec<((i64, i64, i64), DVec3, u32)> =
-        normals.iter().map(|&(n, t)| (key(n), n, t)).collect();
+        normals.iter().map(|&(n, t)| (dir_key(n), n, t)).collect();
     keyed.sort_unstable_by_key(|e| e.0);
     keyed.dedup_by_key(|e| e.0);
     normals.clear();
@@ -415,14 +409,10 @@ fn tight_axes(hv: &[DVec3], hull: &Hull, crit: ObbCriterion) -> [DVec3; 3] {
             }
         }
     }
-    // A small polytope: also the boxes with two adjacent faces each flush with an edge,
-    // unless the best box already meets the hull's own measure (a box's corners: no box
-    // around the hull has less volume, or less area, than the hull).
-    let floor = hull_floor(hv, hull, crit);
-    if top.first().is_none_or(|t| t.0 .0 > floor * (1.0 + 1e-9)) {
-        for (s, a) in edge_pair_boxes(hv, hull, crit) {
-            push_top(&mut top, s, a);
-        }
+    // A small polytope: also the boxes with two adjacent faces each flush with an edge.
+    let so_far = top.first().map(|t| t.0).unwrap_or(best.0);
+    for (s, a) in edge_pair_boxes(hv, hull, crit, so_far) {
+        push_top(&mut top, s, a);
     }
     // Scores from silhouettes are exact up to rounding; re-score on the vertices. Each of the
     // best few is refined (a refinement stops as soon as a round does not improve).
@@ -434,34 +424,19 @@ fn tight_axes(hv: &[DVec3], hull: &Hull, crit: ObbCriterion) -> [DVec3; 3] {
     best.1
 }
 
-/// A lower bound on the first score component of any box around the hull: its volume
-/// ([`ObbCriterion::Volume`]) or half its surface area ([`ObbCriterion::Area`]: a convex body
-/// inside a box has no more area than the box), from its triangles, shrunk by `1e-12` for
-/// rounding; `0` when not finite.
-fn hull_floor(hv: &[DVec3], hull: &Hull, crit: ObbCriterion) -> f64 {
-    let (mut v, mut a) = (0.0f64, 0.0f64);
-    let o = hv.first().copied().unwrap_or(DVec3::ZERO);
-    for f in &hull.faces {
-        let (Some(&p), Some(&q), Some(&r)) = (
-            hv.get(f[0] as usize),
-            hv.get(f[1] as usize),
-            hv.get(f[2] as usize),
-        ) else {
-            continue;
-        };
-        let c = (q - p).cross(r - p);
-        v += (p - o).dot(c) / 6.0;
-        a += c.length() / 2.0;
-    }
-    let m = match crit {
-        ObbCriterion::Volume => v,
-        ObbCriterion::Area => a / 2.0,
-    };
-    if m.is_finite() {
-        (m * (1.0 - 1e-12)).max(0.0)
-    } else {
-        0.0
-    }
+/// Whether the first nonzero coordinate of `d` is negative: `d` and `-d` are one direction,
+/// and the canonical one of the two has this `false`.
+fn negative_first(d: DVec3) -> bool {
+    d.x < 0.0 || (d.x == 0.0 && (d.y < 0.0 || (d.y == 0.0 && d.z < 0.0)))
+}
+
+/// The dedupe key of a unit direction: its coordinates rounded to 1e-9.
+fn dir_key(d: DVec3) -> (i64, i64, i64) {
+    (
+        (d.x * 1e9).round() as i64,
+        (d.y * 1e9).round() as i64,
+        (d.z * 1e9).round() as i64,
+    )
 }
 
 /// Hulls with at most this many distinct edge directions get [`edge_pair_boxes`].
@@ -489,8 +464,14 @@ const EDGE_PAIR_SAMPLES: usize = 16;
 /// the best sample's neighbours. Returns the three best
 /// (scored on the hull's vertices); none when the hull has more than [`EDGE_PAIR_DIRS`]
 /// distinct edge directions (a large hull's face-flush boxes are dense enough that the
-/// refinement starts near any such optimum) or fewer than two vertices.
-fn edge_pair_boxes(hv: &[DVec3], hull: &Hull, crit: ObbCriterion) -> Vec<(Score, [DVec3; 3])> {
+/// refinement starts near any such optimum), fewer than two vertices, or when `so_far`, the
+/// best score found, already meets the hull's own volume (or half area) within 1e-9.
+fn edge_pair_boxes(
+    hv: &[DVec3],
+    hull: &Hull,
+    crit: ObbCriterion,
+    so_far: Score,
+) -> Vec<(Score, [DVec3; 3])> {
     let mut dirs: Vec<((i64, i64, i64), DVec3)> = Vec::new();
     for f in &hull.faces {
         for k in 0..3 {
@@ -505,13 +486,8 @@ fn edge_pair_boxes(hv: &[DVec3], hull: &Hull, crit: ObbCriterion) -> Vec<(Score,
             if d == DVec3::ZERO {
                 continue;
             }
-            let flip = d.x < 0.0 || (d.x == 0.0 && (d.y < 0.0 || (d.y == 0.0 && d.z < 0.0)));
-            let d = if flip { -d } else { d };
-            let key = (
-                (d.x * 1e9).round() as i64,
-                (d.y * 1e9).round() as i64,
-                (d.z * 1e9).round() as i64,
-            );
+            let d = if negative_first(d) { -d } else { d };
+            let key = dir_key(d);
             if !dirs.iter().any(|e| e.0 == key) {
                 if dirs.len() == EDGE_PAIR_DIRS {
                     return Vec::new();
@@ -519,6 +495,16 @@ fn edge_pair_boxes(hv: &[DVec3], hull: &Hull, crit: ObbCriterion) -> Vec<(Score,
                 dirs.push((key, d));
             }
         }
+    }
+    // No box around the hull has less volume, or less area, than the hull: a best box within
+    // 1e-9 of that (a box's corners) is optimal enough. The measure is rounded to the twin's
+    // precision, which the margin adds.
+    let floor = match crit {
+        ObbCriterion::Volume => hull.volume() as f64,
+        ObbCriterion::Area => hull.area() as f64 / 2.0,
+    };
+    if so_far.0 <= floor * (1.0 + 1e-9 + 8.0 * Real::EPSILON as f64) {
+        return Vec::new();
     }
     let mut out: Vec<(Score, [DVec3; 3])> = Vec::new();
     // The frame at angle `t` of the family for `e2`, the first axis `p cos t + q sin t`.
@@ -572,20 +558,20 @@ fn edge_pair_boxes(hv: &[DVec3], hull: &Hull, crit: ObbCriterion) -> Vec<(Score,
         };
         let (mut a, mut b) = (t0 - step, t0 + step);
         let (mut c, mut d) = (b - g * (b - a), a + g * (b - a));
-        let (mut sc_, mut sd) = (score_t(c), score_t(d));
+        let (mut fc, mut fd) = (score_t(c), score_t(d));
         for _ in 0..GOLDEN_STEPS {
-            if less(sc_, sd) {
+            if less(fc, fd) {
                 b = d;
                 d = c;
-                sd = sc_;
+                fd = fc;
                 c = b - g * (b - a);
-                sc_ = score_t(c);
+                fc = score_t(c);
             } else {
                 a = c;
                 c = d;
-                sc_ = sd;
+                fc = fd;
                 d = a + g * (b - a);
-                sd = score_t(d);
+                fd = score_t(d);
             }
         }
         for t in [t0, c, d] {
