@@ -384,7 +384,7 @@ macro_rules! twin {
                     let bf = obb::fast(&p).unwrap();
                     assert!(
                         area(&bf) <= ar * 1.01,
-                        "case {case}: fast area {}",
+                        "case {case}: fast area {} vs {ar}",
                         area(&bf)
                     );
                 }

@@ -923,7 +923,7 @@ fn collect_direct(points: &[Vec3], c: Vec3, thr: Real, out: &mut Vec<usize>) -> 
 /// The points as `3n` packed `f64` values `x0 y0 z0 x1 …` when this twin's vector is three
 /// packed `f64` (glam's `DVec3`, the `f64` twin); `None` in the `f32` twin (`Vec3A`, padded).
 #[inline(always)]
-fn packed_f64(points: &[Vec3]) -> Option<&[f64]> {
+pub(super) fn packed_f64(points: &[Vec3]) -> Option<&[f64]> {
     if !IS_F32
         && core::mem::size_of::<Vec3>() == 3 * core::mem::size_of::<f64>()
         && core::mem::align_of::<Vec3>() == core::mem::align_of::<f64>()

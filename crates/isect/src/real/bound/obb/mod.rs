@@ -139,7 +139,26 @@ fn scan(points: &[Vec3]) -> Result<Scan, BoundError> {
     let mut nan = Vec3::ZERO;
     // Least non-zero magnitude of any coordinate.
     let mut least = Vec3::splat(Real::INFINITY);
-    for &p in points {
+    let mut rest = points;
+    if let Some(flat) = super::sphere::packed_f64(points) {
+        // The `f64` twin: whole groups of four points by the vectorized pass, the rest below.
+        #[cfg(target_arch = "x86_64")]
+        let (lo3, hi3, z3, m3) = if super::simd_ok() {
+            // SAFETY: `simd_ok` checked that this CPU runs AVX2.
+            unsafe { scan_packed_avx2(flat) }
+        } else {
+            scan_packed(flat)
+        };
+        #[cfg(not(target_arch = "x86_64"))]
+        let (lo3, hi3, z3, m3) = scan_packed(flat);
+        let v = |a: [f64; 3]| Vec3::new(a[0] as Real, a[1] as Real, a[2] as Real);
+        lo = v(lo3);
+        hi = v(hi3);
+        nan = v(z3);
+        least = v(m3);
+        rest = &points[points.len() / 4 * 4..];
+    }
+    for &p in rest {
         lo = lo.min(p);
         hi = hi.max(p);
         nan += p * 0.0;
@@ -160,6 +179,59 @@ fn scan(points: &[Vec3]) -> Result<Scan, BoundError> {
         hi,
         tiny: least.min_element() < TINY_COORD,
     })
+}
+
+/// [`scan`]'s pass over the `f64` twin's packed points (`x0 y0 z0 x1 …`), four points at a
+/// time as 12 values (slot `j` holds coordinate `j mod 3`), so it vectorizes: per coordinate
+/// the least and greatest value, the sum of `v·0` (NaN exactly when some value is not
+/// finite) and the least non-zero magnitude, over the whole points of `flat` (a last
+/// partial group of 12 is left to the caller). Minima and maxima are exact, so the result
+/// is the same as point by point.
+#[inline(always)]
+#[allow(clippy::type_complexity)]
+fn scan_packed(flat: &[f64]) -> ([f64; 3], [f64; 3], [f64; 3], [f64; 3]) {
+    const W: usize = 12;
+    let (mut l, mut h, mut z, mut m) = (
+        [f64::INFINITY; W],
+        [f64::NEG_INFINITY; W],
+        [0.0f64; W],
+        [f64::INFINITY; W],
+    );
+    let blocks = flat.chunks_exact(W);
+    for b in blocks {
+        for j in 0..W {
+            let v = b[j];
+            l[j] = if v < l[j] { v } else { l[j] };
+            h[j] = if v > h[j] { v } else { h[j] };
+            z[j] += v * 0.0;
+            let a = v.abs();
+            let a = if a == 0.0 { f64::INFINITY } else { a };
+            m[j] = if a < m[j] { a } else { m[j] };
+        }
+    }
+    let f = |acc: &[f64; W], pick: fn(f64, f64) -> f64, init: f64| {
+        let mut out = [init; 3];
+        for (j, &v) in acc.iter().enumerate() {
+            out[j % 3] = pick(out[j % 3], v);
+        }
+        out
+    };
+    let lo3 = f(&l, f64::min, f64::INFINITY);
+    let hi3 = f(&h, f64::max, f64::NEG_INFINITY);
+    let z3 = f(&z, |a, b| a + b, 0.0);
+    let m3 = f(&m, f64::min, f64::INFINITY);
+    (lo3, hi3, z3, m3)
+}
+
+/// [`scan_packed`] compiled for AVX2.
+///
+/// # Safety
+/// The CPU must support AVX2.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+#[allow(clippy::type_complexity)]
+unsafe fn scan_packed_avx2(flat: &[f64]) -> ([f64; 3], [f64; 3], [f64; 3], [f64; 3]) {
+    scan_packed(flat)
 }
 
 #[inline(always)]
@@ -848,17 +920,20 @@ fn dito_axes(sel: &[DVec3], aabb_len: DVec3, crit: ObbCriterion) -> DitoAxes {
     dito_axes_all(sel, aabb_len, crit, None)
 }
 
-fn dito_axes_all(
+/// DiTO's base triangle over the extremal points `sel` (pairs `[min_i, max_i]` interleaved):
+/// the farthest slab pair `p0`, `p1`, the point `p2` farthest from their line, the unit
+/// direction `e0` from `p1` to `p0` and the tolerance `eps` below which a distance counts as
+/// zero; or, for degenerate input, [`DitoAxes::Aabb`] (no extent: one point up to rounding)
+/// or [`DitoAxes::Line`] (the points are collinear up to rounding).
+#[allow(clippy::type_complexity)]
+fn dito_base(
     sel: &[DVec3],
     aabb_len: DVec3,
-    crit: ObbCriterion,
-    all: Option<&mut Vec<(Score, [DVec3; 3])>>,
-) -> DitoAxes {
-    let mut all = all;
+) -> Result<(DVec3, DVec3, DVec3, DVec3, f64), DitoAxes> {
     let scale = aabb_len.max_element();
     let eps = scale * (Real::EPSILON as f64) * 16.0;
     if sel.len() < 2 || !(scale > 0.0) {
-        return DitoAxes::Aabb;
+        return Err(DitoAxes::Aabb);
     }
     // Farthest pair among the slab pairs.
     let (mut p0, mut p1, mut dmax) = (sel[0], sel[1], -1.0);
@@ -871,7 +946,7 @@ fn dito_axes_all(
         }
     }
     if dmax.sqrt() <= eps {
-        return DitoAxes::Aabb;
+        return Err(DitoAxes::Aabb);
     }
     let e0 = (p0 - p1) / dmax.sqrt();
     // Farthest point from the line p0 + t e0.
@@ -885,22 +960,22 @@ fn dito_axes_all(
         }
     }
     if d2.sqrt() <= eps {
-        return DitoAxes::Line(e0);
+        return Err(DitoAxes::Line(e0));
     }
+    Ok((p0, p1, p2, e0, eps))
+}
+
+/// DiTO's triangles over the extremal points `sel`: the base triangle, then the three
+/// triangles of each tetrahedron over it (the point farthest above and below its plane, when
+/// off it), each as its unit normal and three unit edge directions (zero vectors where
+/// degenerate); or [`dito_base`]'s degenerate cases.
+#[allow(clippy::type_complexity)]
+fn dito_triangles(sel: &[DVec3], aabb_len: DVec3) -> Result<Vec<(DVec3, [DVec3; 3])>, DitoAxes> {
+    let (p0, p1, p2, e0, eps) = dito_base(sel, aabb_len)?;
     let e1 = normalize_or_zero(p1 - p2);
     let e2 = normalize_or_zero(p2 - p0);
     let n = normalize_or_zero(e1.cross(e0));
-    let mut best = score_of(aabb_len, crit);
-    let mut best_axes = None;
-    dito_triangle(
-        sel,
-        n,
-        [e0, e1, e2],
-        crit,
-        &mut best,
-        &mut best_axes,
-        all.as_deref_mut(),
-    );
+    let mut out = vec![(n, [e0, e1, e2])];
     // The two tetrahedra.
     let tri = p0.dot(n);
     let (mut q0, mut q1, mut hi, mut lo) = (p0, p0, f64::NEG_INFINITY, f64::INFINITY);
@@ -922,31 +997,31 @@ fn dito_axes_all(
         let f0 = normalize_or_zero(q - p0);
         let f1 = normalize_or_zero(q - p1);
         let f2 = normalize_or_zero(q - p2);
-        let n0 = normalize_or_zero(f1.cross(e0));
-        let n1 = normalize_or_zero(f2.cross(e1));
-        let n2 = normalize_or_zero(f0.cross(e2));
+        out.push((normalize_or_zero(f1.cross(e0)), [e0, f1, f0]));
+        out.push((normalize_or_zero(f2.cross(e1)), [e1, f2, f1]));
+        out.push((normalize_or_zero(f0.cross(e2)), [e2, f0, f2]));
+    }
+    Ok(out)
+}
+
+fn dito_axes_all(
+    sel: &[DVec3],
+    aabb_len: DVec3,
+    crit: ObbCriterion,
+    all: Option<&mut Vec<(Score, [DVec3; 3])>>,
+) -> DitoAxes {
+    let mut all = all;
+    let tris = match dito_triangles(sel, aabb_len) {
+        Ok(t) => t,
+        Err(d) => return d,
+    };
+    let mut best = score_of(aabb_len, crit);
+    let mut best_axes = None;
+    for &(n, e) in &tris {
         dito_triangle(
             sel,
-            n0,
-            [e0, f1, f0],
-            crit,
-            &mut best,
-            &mut best_axes,
-            all.as_deref_mut(),
-        );
-        dito_triangle(
-            sel,
-            n1,
-            [e1, f2, f1],
-            crit,
-            &mut best,
-            &mut best_axes,
-            all.as_deref_mut(),
-        );
-        dito_triangle(
-            sel,
-            n2,
-            [e2, f0, f2],
+            n,
+            e,
             crit,
             &mut best,
             &mut best_axes,
@@ -1092,8 +1167,20 @@ fn consider_edge(
     h: f64,
     crit: ObbCriterion,
 ) {
-    if matches!(crit, ObbCriterion::Volume) && a * b / l2 * h > best.0 .0 {
-        return;
+    let ab = a * b / l2;
+    match crit {
+        ObbCriterion::Volume if ab * h > best.0 .0 => return,
+        // The area is ab + h·(a + b)/|e|: skip the square root when the second term alone
+        // clearly exceeds what is left to beat (squared; a margin far above the rounding
+        // leaves near-ties to the exact comparison below).
+        ObbCriterion::Area if best.0 .0.is_finite() => {
+            let left = best.0 .0 - ab;
+            let hab = h * (a + b);
+            if left < 0.0 || hab * hab > left * left * l2 * (1.0 + 1e-9) {
+                return;
+            }
+        }
+        _ => {}
     }
     let l = l2.sqrt();
     let s = score_of(DVec3::new(a / l, b / l, h), crit);
@@ -1181,28 +1268,25 @@ fn project_hull(pts: &[DVec3], u: DVec3, v: DVec3, w: DVec3, sc: &mut Scratch) -
         return 0.0;
     }
     // One branch-free pass: the projections, the extent along `w` and the eight maxima.
+    // With each maximum, the first point reaching it (strictly greater keys only move it).
     let (mut wlo, mut whi) = (f64::INFINITY, f64::NEG_INFINITY);
     let mut extv = [f64::NEG_INFINITY; 8];
-    for &p in pts {
+    let mut at = [0u32; 8];
+    for (i, &p) in pts.iter().enumerate() {
         let q = [p.dot(u), p.dot(v)];
         let s = p.dot(w);
         wlo = wlo.min(s);
         whi = whi.max(s);
         let k8 = keys(q);
         for k in 0..8 {
-            extv[k] = if k8[k] > extv[k] { k8[k] } else { extv[k] };
+            let up = k8[k] > extv[k];
+            extv[k] = if up { k8[k] } else { extv[k] };
+            at[k] = if up { i as u32 } else { at[k] };
         }
         sc.proj.push(q);
     }
     if sc.proj.len() > 12 {
-        // The first point reaching each maximum (the same expression, so the same value).
-        let ext: [[f64; 2]; 8] = core::array::from_fn(|k| {
-            sc.proj
-                .iter()
-                .copied()
-                .find(|&q| keys(q)[k] == extv[k])
-                .unwrap_or([0.0; 2])
-        });
+        let ext: [[f64; 2]; 8] = at.map(|i| sc.proj[i as usize]);
         // The octagon, counter-clockwise: +x, +x+y, +y, −x+y, −x, −x−y, −y, +x−y.
         let oct = [
             ext[0], ext[4], ext[2], ext[7], ext[1], ext[5], ext[3], ext[6],
