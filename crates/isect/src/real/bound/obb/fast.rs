@@ -91,11 +91,10 @@ fn extreme_indices<const K: usize>(
     c: &Centred,
     dirs: &[[f32; 3]; K],
 ) -> ([(usize, usize); K], [f32; K]) {
-    const B: usize = 32;
+    const B: usize = BLK;
     let dx: [f32; K] = core::array::from_fn(|j| dirs[j][0]);
     let dy: [f32; K] = core::array::from_fn(|j| dirs[j][1]);
     let dz: [f32; K] = core::array::from_fn(|j| dirs[j][2]);
-    let n = c.n;
     #[cfg(target_arch = "x86_64")]
     let (lo, hi, lob, hib) = if super::super::simd_ok() {
         // SAFETY: `simd_ok` checked that this CPU runs AVX2.
@@ -105,13 +104,39 @@ fn extreme_indices<const K: usize>(
     };
     #[cfg(not(target_arch = "x86_64"))]
     let (lo, hi, lob, hib) = extreme_scan::<K, B>(c, &dx, &dy, &dz);
-    let find = |j: usize, b: u32, v: f32| {
-        first_in_block(b as usize, B, n, |i| {
-            dx[j] * c.x[i] + dy[j] * c.y[i] + dz[j] * c.z[i] == v
-        })
-    };
+    let find = |j: usize, b: u32, v: f32| find_in_block(c, b as usize, [dx[j], dy[j], dz[j]], v);
     let out = core::array::from_fn(|j| (find(j, lob[j], lo[j]), find(j, hib[j], hi[j])));
     (out, core::array::from_fn(|j| hi[j] - lo[j]))
+}
+
+/// The first point of block `b` (of [`BLK`] points) of the copy whose projection on `d` is
+/// `v`, computed by the same `f32` expression as the scans (so the value recorded there is
+/// found), or the block's start when none is: all of the block's projections at once (they
+/// vectorize, the block being whole in the padded copy), then the lowest set bit of the
+/// matches among the real points.
+fn find_in_block(c: &Centred, b: usize, d: [f32; 3], v: f32) -> usize {
+    let start = b * BLK;
+    let (Some(xs), Some(ys), Some(zs)) = (
+        c.x.get(start..start + BLK),
+        c.y.get(start..start + BLK),
+        c.z.get(start..start + BLK),
+    ) else {
+        return start;
+    };
+    let mut hit = 0u32;
+    for i in 0..BLK {
+        let s = d[0] * xs[i] + d[1] * ys[i] + d[2] * zs[i];
+        hit |= ((s == v) as u32) << i;
+    }
+    let real = c.n.saturating_sub(start).min(BLK);
+    if real < BLK {
+        hit &= (1u32 << real) - 1;
+    }
+    if hit == 0 {
+        start
+    } else {
+        start + hit.trailing_zeros() as usize
+    }
 }
 
 /// The main loop of [`extreme_indices`]: per direction, the least and greatest projection and
@@ -520,6 +545,66 @@ fn descend_budget(
 const TURNS: usize = 12;
 /// Seeds descended from (the best after their first turn).
 const DESCENTS: usize = 2;
+
+/// Inputs with fewer points than this, and at least [`SMALL_MIN`], get [`Effort::SMALL`]: the
+/// refinement's cost is fixed per call, so on small inputs it dominates the cost per point.
+const SMALL: usize = 4096;
+/// Below this many points the full search runs again: with [`Effort::SMALL`] suzanne (507
+/// points) came out at 1.063 of the least area instead of 1.02, and every reduced search
+/// tried (fewer seeds or turns, no DiTO frames, no rounds) either lost as much there or missed
+/// a rotated box's own frame among 48 points by 2.7%.
+const SMALL_MIN: usize = 1024;
+/// How much refinement [`fast`] affords for an input's size.
+#[derive(Clone, Copy)]
+struct Effort {
+    /// The world axes among the seeds.
+    world: bool,
+    /// Seeds turned (before the world axes).
+    seeds: usize,
+    /// Turns in the budget.
+    turns: usize,
+    /// Turned seeds descended from.
+    descents: usize,
+    /// Rounds of "add the box's face points, refine again".
+    rounds: usize,
+}
+
+impl Effort {
+    /// The full search: DiTO's frames and the thin directions interleaved, the world axes,
+    /// [`TURNS`] turns, [`DESCENTS`] descents, [`ROUNDS`] rounds.
+    const FULL: Effort = Effort {
+        world: true,
+        seeds: TURNS / 2,
+        turns: TURNS,
+        descents: DESCENTS,
+        rounds: ROUNDS,
+    };
+
+    /// From [`SMALL_MIN`] to [`SMALL`] points: DiTO's frames and the thin directions
+    /// interleaved as in the full search, but only the first three turned and no world
+    /// axes, 6 turns, one descent, one round. Measured (`f64` twin, area over
+    /// `tight_area`'s): on the shared meshes other than beetle subsampled to about 1500
+    /// points, 3 rotations each, mean 1.0102 and worst 1.0461 with the full search, 1.0143
+    /// and 1.0512 with this; under 40 rotations beetle 1.0042 -> 1.0072, cow 1.0010 ->
+    /// 1.0007, spot 1.0019 -> 1.0037, teapot 1.0128 -> 1.0167; beetle (1148 points) 41 ->
+    /// 25 us, spot (2930) 62 -> 42 us.
+    const SMALL: Effort = Effort {
+        world: false,
+        seeds: 3,
+        turns: 6,
+        descents: 1,
+        rounds: 1,
+    };
+}
+
+/// The effort for `n` points.
+fn effort(n: usize) -> Effort {
+    if (SMALL_MIN..SMALL).contains(&n) {
+        Effort::SMALL
+    } else {
+        Effort::FULL
+    }
+}
 /// Rounds of "add the points on the box's faces to the subset, refine again".
 const ROUNDS: usize = 2;
 /// Sampled directions of least width used as seed normals.
@@ -722,7 +807,8 @@ fn flat_hull_lanes(c: &Centred, a: [[f32; 3]; 3], out: &mut Vec<[f64; 2]>) -> f3
 ///    allowed, the first six of those, and the world axes, are turned exactly about their
 ///    normal (rotating calipers on the subset projected along it); the best two turned seeds
 ///    are refined by coordinate descent, each step the exact best rotation about one box axis,
-///    with what is left of the budget.
+///    with what is left of the budget. From 1024 to 4095 points the search is smaller: three
+///    seeds, no world axes, 6 turns, one descent, one round of step 3 (see `Effort::SMALL`).
 /// 3. A box pass over all points (`f32` on the copy, then exact on the few
 ///    points that can be extreme) gives the points on the box's six faces; any that were not in
 ///    the subset join it and the refinement runs again, at most twice (and no
@@ -732,9 +818,9 @@ fn flat_hull_lanes(c: &Centred, a: [[f32; 3]; 3], out: &mut Vec<[f64; 2]>) -> f3
 /// Linear time: the scan, the copy, the moments, the extremal pass and at most three box
 /// passes, plus a refinement of about a dozen turns (two per round at least) on a subset of
 /// at most 60 points; nothing depends on the input beyond its size and its points. The
-/// refinement's cost is fixed per call (15–20 µs on one core here), so small inputs pay
-/// more per point: suzanne (507 points) about 60 ns per point, beetle (1148) 37, meshes of
-/// 3000 points or more 10–22.
+/// refinement's cost is fixed per call (15–20 µs on one core here; about half that from 1024
+/// to 4095 points), so small inputs pay more per point: suzanne (507 points) about 56 ns per
+/// point, beetle (1148) 23, meshes of 2900 points or more 9–18.
 /// Approximate fit. Because the sampled directions turn with the points, the quality hardly
 /// depends on the orientation. Measured on the 17 shared meshes under 40 random rotations each
 /// (`f64` twin, surface area over `tight_area`'s): mean 1.0084, every mesh's mean at most
@@ -766,7 +852,9 @@ pub fn fast(points: &[Vec3]) -> Result<Obb, BoundError> {
     // Collinear extremal points: the box along their line is the answer to refine, and the thin
     // directions (any normal to the line is one) would only tie with it.
     let mut line = false;
-    match dito_axes_all(&sel26, aabb_len, crit, Some(&mut cands)) {
+    let eff = effort(points.len());
+    let base = dito_axes_all(&sel26, aabb_len, crit, Some(&mut cands));
+    match base {
         // No frame at all (a single point, up to rounding): the AABB is the answer.
         DitoAxes::Aabb if cands.is_empty() => return aabb_box(points, &sc),
         // DiTO's frames lose to the AABB on the extremal points: they are still seeds, and
@@ -819,16 +907,18 @@ pub fn fast(points: &[Vec3]) -> Result<Obb, BoundError> {
         seeds.extend(thin.get(i));
     }
 
-    let reserve = 2 * ROUNDS;
+    let reserve = 2 * eff.rounds;
     let mut scratch = Scratch::default();
     let mut budget = Budget {
-        left: TURNS as isize,
+        left: eff.turns as isize,
     };
-    seeds.truncate(TURNS / 2);
+    seeds.truncate(eff.seeds);
     // The world axes always (input already aligned: a flat set's normal, an AABB-like box).
-    seeds.push((score_of(aabb_len, crit), [DVec3::X, DVec3::Y, DVec3::Z]));
-    seeds.push((score_of(aabb_len, crit), [DVec3::Y, DVec3::Z, DVec3::X]));
-    seeds.push((score_of(aabb_len, crit), [DVec3::Z, DVec3::X, DVec3::Y]));
+    if eff.world {
+        seeds.push((score_of(aabb_len, crit), [DVec3::X, DVec3::Y, DVec3::Z]));
+        seeds.push((score_of(aabb_len, crit), [DVec3::Y, DVec3::Z, DVec3::X]));
+        seeds.push((score_of(aabb_len, crit), [DVec3::Z, DVec3::X, DVec3::Y]));
+    }
     let mut turned: Vec<(Score, [DVec3; 3])> = Vec::new();
     for s in &seeds {
         budget.take(1);
@@ -843,7 +933,7 @@ pub fn fast(points: &[Vec3]) -> Result<Obb, BoundError> {
     }
     sort_by_key_stable(&mut turned, |c| c.0 .0);
     let mut best: Option<(Score, [DVec3; 3])> = None;
-    let ntop = DESCENTS.min(turned.len());
+    let ntop = eff.descents.min(turned.len());
     for (i, c) in turned.iter().take(ntop).enumerate() {
         let share = (budget.left - reserve as isize) / (ntop - i) as isize;
         let mut b = Budget { left: share.max(2) };
@@ -862,7 +952,7 @@ pub fn fast(points: &[Vec3]) -> Result<Obb, BoundError> {
     let mut cand = Vec::new();
     let mut fin = |axes: [DVec3; 3]| final_box(points, &sc, &cen, axes, &mut blk, &mut cand);
     let mut f = fin(axes)?;
-    for _ in 0..ROUNDS {
+    for _ in 0..eff.rounds {
         let mut added = false;
         for &i in f.lo_idx.iter().chain(f.hi_idx.iter()) {
             if let Err(pos) = idx.binary_search(&i) {
