@@ -134,6 +134,29 @@ macro_rules! twin {
                 }
             }
 
+            /// Points on a lattice of subnormal numbers (products with the axes underflow), 4 to
+            /// 12 of them (the scan's groups of four points and the points after them): every
+            /// box still contains every point exactly.
+            #[test]
+            fn subnormal_lattice() {
+                let q = Real::MIN_POSITIVE * Real::EPSILON;
+                let mut s = 3u64;
+                for n in 4..=12usize {
+                    for _ in 0..4 {
+                        let a: Vec<[f64; 3]> = (0..n)
+                            .map(|_| {
+                                let mut c = || (lcg(&mut s) * 2000.0).floor() as f64 - 1000.0;
+                                [c() * q as f64, c() * q as f64, c() * q as f64]
+                            })
+                            .collect();
+                        let p = pts(&a);
+                        for (name, b) in all_boxes(&p) {
+                            check_box(name, &b, &p);
+                        }
+                    }
+                }
+            }
+
             #[test]
             fn errors() {
                 for m in ObbMethod::ALL {
@@ -150,6 +173,32 @@ macro_rules! twin {
                         Err(BoundError::NonFinite { index: 2 }),
                         "{m:?}"
                     );
+                }
+                // Every position, coordinate and kind of bad value, in sets of 1 to 13 points:
+                // the scan takes whole groups of four points at a time in the f64 twin and the
+                // rest one by one, so both parts (and the first bad index when two are bad)
+                // are covered.
+                for n in 1..=13usize {
+                    for i in 0..n {
+                        for k in 0..3 {
+                            for bad in [Real::NAN, Real::INFINITY, Real::NEG_INFINITY] {
+                                let mut p: Vec<Vec3> = (0..n)
+                                    .map(|j| Vec3::new(j as Real, (j * j) as Real, 1.0))
+                                    .collect();
+                                p[i][k] = bad;
+                                if i + 1 < n {
+                                    p[n - 1][(k + 1) % 3] = Real::NAN;
+                                }
+                                for m in ObbMethod::ALL {
+                                    assert_eq!(
+                                        obb::obb(&p, m),
+                                        Err(BoundError::NonFinite { index: i }),
+                                        "{m:?}, n {n}, index {i}, coordinate {k}, {bad}"
+                                    );
+                                }
+                            }
+                        }
+                    }
                 }
                 assert_eq!(obb::tight_area(&[]), Err(BoundError::Empty));
                 let p = [Vec3::ONE, Vec3::ZERO, Vec3::new(Real::NAN, 0.0, 0.0)];

@@ -2047,3 +2047,63 @@ mod fast;
 mod tight;
 pub use fast::fast;
 pub use tight::{tight, tight_area, tight_of};
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// [`scan`] (groups of four packed points in the `f64` twin, then the rest; with and
+    /// without the AVX2 copy) against a plain pass point by point: the same AABB and the
+    /// same tiny-coordinate flag, on sets of 1 to 17 points mixing zeros, signed zeros, tiny
+    /// and ordinary coordinates.
+    #[test]
+    fn scan_matches_a_plain_pass() {
+        let vals = [
+            0.0,
+            -0.0,
+            1.5,
+            -2.25,
+            TINY_COORD * 0.5,
+            -TINY_COORD * 0.25,
+            Real::MIN_POSITIVE,
+            7.0,
+        ];
+        let mut s = 12345u64;
+        let mut next = || {
+            s = s
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (s >> 33) as usize
+        };
+        for n in 1..=17usize {
+            for _ in 0..200 {
+                let p: Vec<Vec3> = (0..n)
+                    .map(|_| {
+                        Vec3::new(
+                            vals[next() % vals.len()],
+                            vals[next() % vals.len()],
+                            vals[next() % vals.len()],
+                        )
+                    })
+                    .collect();
+                let got = scan(&p).unwrap();
+                let plain = super::super::with_scalar_passes(|| scan(&p).unwrap());
+                assert_eq!((got.lo, got.hi, got.tiny), (plain.lo, plain.hi, plain.tiny));
+                let (mut lo, mut hi) = (p[0], p[0]);
+                let mut least = Real::INFINITY;
+                for q in &p {
+                    lo = lo.min(*q);
+                    hi = hi.max(*q);
+                    for c in q.to_array() {
+                        if c != 0.0 {
+                            least = least.min(c.abs());
+                        }
+                    }
+                }
+                assert_eq!(got.lo, lo, "n {n}: {p:?}");
+                assert_eq!(got.hi, hi, "n {n}: {p:?}");
+                assert_eq!(got.tiny, least < TINY_COORD, "n {n}: {p:?}");
+            }
+        }
+    }
+}
