@@ -64,6 +64,31 @@ macro_rules! twin {
                 ]
             }
 
+            /// The least-volume box `bv` and the least-area box `ba` contain `p` and are
+            /// within `tol` (relative) of the known least volume `vol` and area `ar`.
+            fn assert_least(
+                what: &str,
+                bv: &Obb,
+                ba: &Obb,
+                p: &[Vec3],
+                vol: f64,
+                ar: f64,
+                tol: f64,
+            ) {
+                check_box("tight", bv, p);
+                check_box("tight_area", ba, p);
+                assert!(
+                    (volume(bv) - vol).abs() <= tol * vol,
+                    "{what}: tight volume {} vs {vol}",
+                    volume(bv)
+                );
+                assert!(
+                    (area(ba) - ar).abs() <= tol * ar,
+                    "{what}: tight_area area {} vs {ar}",
+                    area(ba)
+                );
+            }
+
             fn check_box(name: &str, b: &Obb, p: &[Vec3]) {
                 assert!(
                     Obb::new(b.center, b.axes, b.half).is_ok(),
@@ -417,18 +442,7 @@ macro_rules! twin {
                     let tol = 1e-6;
                     let bv = obb::tight_of(&p, &h, ObbCriterion::Volume).unwrap();
                     let ba = obb::tight_of(&p, &h, ObbCriterion::Area).unwrap();
-                    check_box("tight", &bv, &p);
-                    check_box("tight_area", &ba, &p);
-                    assert!(
-                        (volume(&bv) - vol).abs() <= tol * vol,
-                        "case {case}: tight volume {} vs {vol}",
-                        volume(&bv)
-                    );
-                    assert!(
-                        (area(&ba) - ar).abs() <= tol * ar,
-                        "case {case}: tight_area area {} vs {ar}",
-                        area(&ba)
-                    );
+                    assert_least(&format!("case {case}"), &bv, &ba, &p, vol, ar, tol);
                     // The fast box and DiTO find this one too (corners are extremal points).
                     let bf = obb::fast(&p).unwrap();
                     assert!(
@@ -473,8 +487,6 @@ macro_rules! twin {
                         let p = pts(&a.iter().map(|&c| apply(&r, c)).collect::<Vec<_>>());
                         let bv = obb::tight(&p).unwrap();
                         let ba = obb::tight_area(&p).unwrap();
-                        check_box("tight", &bv, &p);
-                        check_box("tight_area", &ba, &p);
                         // f32 rounding of the rotated corners moves the optimum by ~1e-7;
                         // in f64 the search itself must get within 1e-7.
                         let tol = if (Real::EPSILON as f64) < 1e-10 {
@@ -482,16 +494,8 @@ macro_rules! twin {
                         } else {
                             1e-5
                         };
-                        assert!(
-                            (volume(&bv) - vol).abs() <= tol * vol,
-                            "{name} case {case}: tight volume {} vs {vol}",
-                            volume(&bv)
-                        );
-                        assert!(
-                            (area(&ba) - ar).abs() <= tol * ar,
-                            "{name} case {case}: tight_area area {} vs {ar}",
-                            area(&ba)
-                        );
+                        let what = format!("{name} case {case}");
+                        assert_least(&what, &bv, &ba, &p, vol, ar, tol);
                     }
                 }
             }

@@ -91,10 +91,11 @@ fn extreme_indices<const K: usize>(
     c: &Centred,
     dirs: &[[f32; 3]; K],
 ) -> ([(usize, usize); K], [f32; K]) {
-    const B: usize = BLK;
+    const B: usize = 32;
     let dx: [f32; K] = core::array::from_fn(|j| dirs[j][0]);
     let dy: [f32; K] = core::array::from_fn(|j| dirs[j][1]);
     let dz: [f32; K] = core::array::from_fn(|j| dirs[j][2]);
+    let n = c.n;
     #[cfg(target_arch = "x86_64")]
     let (lo, hi, lob, hib) = if super::super::simd_ok() {
         // SAFETY: `simd_ok` checked that this CPU runs AVX2.
@@ -104,39 +105,13 @@ fn extreme_indices<const K: usize>(
     };
     #[cfg(not(target_arch = "x86_64"))]
     let (lo, hi, lob, hib) = extreme_scan::<K, B>(c, &dx, &dy, &dz);
-    let find = |j: usize, b: u32, v: f32| find_in_block(c, b as usize, [dx[j], dy[j], dz[j]], v);
+    let find = |j: usize, b: u32, v: f32| {
+        first_in_block(b as usize, B, n, |i| {
+            dx[j] * c.x[i] + dy[j] * c.y[i] + dz[j] * c.z[i] == v
+        })
+    };
     let out = core::array::from_fn(|j| (find(j, lob[j], lo[j]), find(j, hib[j], hi[j])));
     (out, core::array::from_fn(|j| hi[j] - lo[j]))
-}
-
-/// The first point of block `b` (of [`BLK`] points) of the copy whose projection on `d` is
-/// `v`, computed by the same `f32` expression as the scans (so the value recorded there is
-/// found), or the block's start when none is: all of the block's projections at once (they
-/// vectorize, the block being whole in the padded copy), then the lowest set bit of the
-/// matches among the real points.
-fn find_in_block(c: &Centred, b: usize, d: [f32; 3], v: f32) -> usize {
-    let start = b * BLK;
-    let (Some(xs), Some(ys), Some(zs)) = (
-        c.x.get(start..start + BLK),
-        c.y.get(start..start + BLK),
-        c.z.get(start..start + BLK),
-    ) else {
-        return start;
-    };
-    let mut hit = 0u32;
-    for i in 0..BLK {
-        let s = d[0] * xs[i] + d[1] * ys[i] + d[2] * zs[i];
-        hit |= ((s == v) as u32) << i;
-    }
-    let real = c.n.saturating_sub(start).min(BLK);
-    if real < BLK {
-        hit &= (1u32 << real) - 1;
-    }
-    if hit == 0 {
-        start
-    } else {
-        start + hit.trailing_zeros() as usize
-    }
 }
 
 /// The main loop of [`extreme_indices`]: per direction, the least and greatest projection and
@@ -545,6 +520,10 @@ fn descend_budget(
 const TURNS: usize = 12;
 /// Seeds descended from (the best after their first turn).
 const DESCENTS: usize = 2;
+/// Rounds of "add the points on the box's faces to the subset, refine again".
+const ROUNDS: usize = 2;
+/// Sampled directions of least width used as seed normals.
+const THIN_SEEDS: usize = 6;
 
 /// Inputs with fewer points than this, and at least [`SMALL_MIN`], get [`Effort::SMALL`]: the
 /// refinement's cost is fixed per call, so on small inputs it dominates the cost per point.
@@ -605,10 +584,6 @@ fn effort(n: usize) -> Effort {
         Effort::FULL
     }
 }
-/// Rounds of "add the points on the box's faces to the subset, refine again".
-const ROUNDS: usize = 2;
-/// Sampled directions of least width used as seed normals.
-const THIN_SEEDS: usize = 6;
 
 /// A set thinner along its least principal axis than [`FLAT`] times its extent in the plane
 /// is treated as flat.
@@ -852,9 +827,7 @@ pub fn fast(points: &[Vec3]) -> Result<Obb, BoundError> {
     // Collinear extremal points: the box along their line is the answer to refine, and the thin
     // directions (any normal to the line is one) would only tie with it.
     let mut line = false;
-    let eff = effort(points.len());
-    let base = dito_axes_all(&sel26, aabb_len, crit, Some(&mut cands));
-    match base {
+    match dito_axes_all(&sel26, aabb_len, crit, Some(&mut cands)) {
         // No frame at all (a single point, up to rounding): the AABB is the answer.
         DitoAxes::Aabb if cands.is_empty() => return aabb_box(points, &sc),
         // DiTO's frames lose to the AABB on the extremal points: they are still seeds, and
@@ -907,13 +880,15 @@ pub fn fast(points: &[Vec3]) -> Result<Obb, BoundError> {
         seeds.extend(thin.get(i));
     }
 
+    let eff = effort(points.len());
     let reserve = 2 * eff.rounds;
     let mut scratch = Scratch::default();
     let mut budget = Budget {
         left: eff.turns as isize,
     };
     seeds.truncate(eff.seeds);
-    // The world axes always (input already aligned: a flat set's normal, an AABB-like box).
+    // The world axes (input already aligned: a flat set's normal, an AABB-like box), except in
+    // the smaller search.
     if eff.world {
         seeds.push((score_of(aabb_len, crit), [DVec3::X, DVec3::Y, DVec3::Z]));
         seeds.push((score_of(aabb_len, crit), [DVec3::Y, DVec3::Z, DVec3::X]));

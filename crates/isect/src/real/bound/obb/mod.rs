@@ -920,20 +920,17 @@ fn dito_axes(sel: &[DVec3], aabb_len: DVec3, crit: ObbCriterion) -> DitoAxes {
     dito_axes_all(sel, aabb_len, crit, None)
 }
 
-/// DiTO's base triangle over the extremal points `sel` (pairs `[min_i, max_i]` interleaved):
-/// the farthest slab pair `p0`, `p1`, the point `p2` farthest from their line, the unit
-/// direction `e0` from `p1` to `p0` and the tolerance `eps` below which a distance counts as
-/// zero; or, for degenerate input, [`DitoAxes::Aabb`] (no extent: one point up to rounding)
-/// or [`DitoAxes::Line`] (the points are collinear up to rounding).
-#[allow(clippy::type_complexity)]
-fn dito_base(
+fn dito_axes_all(
     sel: &[DVec3],
     aabb_len: DVec3,
-) -> Result<(DVec3, DVec3, DVec3, DVec3, f64), DitoAxes> {
+    crit: ObbCriterion,
+    all: Option<&mut Vec<(Score, [DVec3; 3])>>,
+) -> DitoAxes {
+    let mut all = all;
     let scale = aabb_len.max_element();
     let eps = scale * (Real::EPSILON as f64) * 16.0;
     if sel.len() < 2 || !(scale > 0.0) {
-        return Err(DitoAxes::Aabb);
+        return DitoAxes::Aabb;
     }
     // Farthest pair among the slab pairs.
     let (mut p0, mut p1, mut dmax) = (sel[0], sel[1], -1.0);
@@ -946,7 +943,7 @@ fn dito_base(
         }
     }
     if dmax.sqrt() <= eps {
-        return Err(DitoAxes::Aabb);
+        return DitoAxes::Aabb;
     }
     let e0 = (p0 - p1) / dmax.sqrt();
     // Farthest point from the line p0 + t e0.
@@ -960,22 +957,25 @@ fn dito_base(
         }
     }
     if d2.sqrt() <= eps {
-        return Err(DitoAxes::Line(e0));
+        return DitoAxes::Line(e0);
     }
-    Ok((p0, p1, p2, e0, eps))
-}
-
-/// DiTO's triangles over the extremal points `sel`: the base triangle, then the three
-/// triangles of each tetrahedron over it (the point farthest above and below its plane, when
-/// off it), each as its unit normal and three unit edge directions (zero vectors where
-/// degenerate); or [`dito_base`]'s degenerate cases.
-#[allow(clippy::type_complexity)]
-fn dito_triangles(sel: &[DVec3], aabb_len: DVec3) -> Result<Vec<(DVec3, [DVec3; 3])>, DitoAxes> {
-    let (p0, p1, p2, e0, eps) = dito_base(sel, aabb_len)?;
     let e1 = normalize_or_zero(p1 - p2);
     let e2 = normalize_or_zero(p2 - p0);
     let n = normalize_or_zero(e1.cross(e0));
-    let mut out = vec![(n, [e0, e1, e2])];
+    let mut best = score_of(aabb_len, crit);
+    let mut best_axes = None;
+    let mut eval = |n: DVec3, e: [DVec3; 3]| {
+        dito_triangle(
+            sel,
+            n,
+            e,
+            crit,
+            &mut best,
+            &mut best_axes,
+            all.as_deref_mut(),
+        )
+    };
+    eval(n, [e0, e1, e2]);
     // The two tetrahedra.
     let tri = p0.dot(n);
     let (mut q0, mut q1, mut hi, mut lo) = (p0, p0, f64::NEG_INFINITY, f64::INFINITY);
@@ -997,36 +997,9 @@ fn dito_triangles(sel: &[DVec3], aabb_len: DVec3) -> Result<Vec<(DVec3, [DVec3; 
         let f0 = normalize_or_zero(q - p0);
         let f1 = normalize_or_zero(q - p1);
         let f2 = normalize_or_zero(q - p2);
-        out.push((normalize_or_zero(f1.cross(e0)), [e0, f1, f0]));
-        out.push((normalize_or_zero(f2.cross(e1)), [e1, f2, f1]));
-        out.push((normalize_or_zero(f0.cross(e2)), [e2, f0, f2]));
-    }
-    Ok(out)
-}
-
-fn dito_axes_all(
-    sel: &[DVec3],
-    aabb_len: DVec3,
-    crit: ObbCriterion,
-    all: Option<&mut Vec<(Score, [DVec3; 3])>>,
-) -> DitoAxes {
-    let mut all = all;
-    let tris = match dito_triangles(sel, aabb_len) {
-        Ok(t) => t,
-        Err(d) => return d,
-    };
-    let mut best = score_of(aabb_len, crit);
-    let mut best_axes = None;
-    for &(n, e) in &tris {
-        dito_triangle(
-            sel,
-            n,
-            e,
-            crit,
-            &mut best,
-            &mut best_axes,
-            all.as_deref_mut(),
-        );
+        eval(normalize_or_zero(f1.cross(e0)), [e0, f1, f0]);
+        eval(normalize_or_zero(f2.cross(e1)), [e1, f2, f1]);
+        eval(normalize_or_zero(f0.cross(e2)), [e2, f0, f2]);
     }
     match best_axes {
         Some(ax) => DitoAxes::Box(ax),
@@ -1167,20 +1140,8 @@ fn consider_edge(
     h: f64,
     crit: ObbCriterion,
 ) {
-    let ab = a * b / l2;
-    match crit {
-        ObbCriterion::Volume if ab * h > best.0 .0 => return,
-        // The area is ab + h·(a + b)/|e|: skip the square root when the second term alone
-        // clearly exceeds what is left to beat (squared; a margin far above the rounding
-        // leaves near-ties to the exact comparison below).
-        ObbCriterion::Area if best.0 .0.is_finite() => {
-            let left = best.0 .0 - ab;
-            let hab = h * (a + b);
-            if left < 0.0 || hab * hab > left * left * l2 * (1.0 + 1e-9) {
-                return;
-            }
-        }
-        _ => {}
+    if matches!(crit, ObbCriterion::Volume) && a * b / l2 * h > best.0 .0 {
+        return;
     }
     let l = l2.sqrt();
     let s = score_of(DVec3::new(a / l, b / l, h), crit);
